@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.25)
+project(taskframe VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(TASKFRAME_WERROR "Treat warnings as errors" OFF)
+option(TASKFRAME_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TASKFRAME_BENCH "Build the benchmarks in bench/" ON)
+
+add_compile_options(-Wall -Wextra)
+if(TASKFRAME_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(TASKFRAME_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# All dependencies are Debian packages (scripts/setup.sh installs them).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+# Debian's bullet-float64 module links the double-precision libraries and defines
+# BT_USE_DOUBLE_PRECISION (a plain find_package(Bullet) would give single precision).
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+
+# The library: no Bullet, no I/O beyond the YAML readers.
+file(GLOB_RECURSE taskframe_sources CONFIGURE_DEPENDS src/*.cpp)
+add_library(taskframe_core ${taskframe_sources})
+target_include_directories(taskframe_core PUBLIC include PRIVATE src)
+target_link_libraries(taskframe_core PUBLIC Eigen3::Eigen yaml-cpp)
+
+# The Bullet backend: the plant.
+file(GLOB_RECURSE taskframe_sim_sources CONFIGURE_DEPENDS sim/*.cpp)
+add_library(taskframe_sim ${taskframe_sim_sources})
+target_include_directories(taskframe_sim PUBLIC sim/include)
+target_link_libraries(taskframe_sim PUBLIC taskframe_core PkgConfig::BULLET)
+
+# The command line.
+file(GLOB_RECURSE taskframe_app_sources CONFIGURE_DEPENDS apps/*.cpp)
+add_executable(taskframe ${taskframe_app_sources})
+target_link_libraries(taskframe PRIVATE taskframe_sim CLI11::CLI11)
+
+enable_testing()
+add_subdirectory(tests)
+if(TASKFRAME_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,43 @@
+#pragma once
+/// @file The `taskframe` subcommands (DESIGN.md, "Command line"). Each lives in its own file.
+
+#include <filesystem>
+#include <string>
+
+#include "json.hpp"
+#include "taskframe/yaml/reader.hpp"
+
+namespace taskframe::app {
+
+/// Exit codes of the command line (a contract).
+enum ExitCode : int {
+  kExitOk = 0,                 ///< every expectation held
+  kExitExpectationFailed = 1,  ///< the run finished but an expectation failed
+  kExitBadInput = 2,           ///< FILE:LINE:COL: error: …
+  kExitRunFailed = 3,          ///< the run itself failed (diverged, NaN)
+};
+
+struct RunOptions {
+  std::filesystem::path file;
+  std::filesystem::path out_dir;  ///< empty: out/<name>/
+  bool json = false;              ///< print the summary on stdout, nothing else
+  bool quiet = false;
+};
+
+/// Where a run writes: the --out folder, or out/<name>/; created.
+std::filesystem::path outputDir(const RunOptions& options, const std::string& name);
+/// Writes DIR/summary.json and, with --json, prints it on stdout.
+void writeSummary(const RunOptions& options, const std::filesystem::path& dir, const Json& summary);
+
+/// A task kind's runner: reads the task from `reader` (its root has `kind:`), runs it, prints,
+/// writes the log and summary, and returns an ExitCode.
+using Runner = int (*)(const yaml::Reader& reader, const RunOptions& options);
+/// A task kind's checker for `taskframe check`: validates and prints what it derived.
+using Checker = int (*)(const yaml::Reader& reader);
+
+int runCommand(const RunOptions& options);
+int checkCommand(const std::filesystem::path& file);
+int dynamicsCommand(const std::filesystem::path& robot, const std::string& q,
+                    const std::string& qd, bool json);
+
+}  // namespace taskframe::app

@@ -1,0 +1,21 @@
+#include <fstream>
+#include <iostream>
+
+#include "commands.hpp"
+
+namespace taskframe::app {
+
+std::filesystem::path outputDir(const RunOptions& options, const std::string& name) {
+  const std::filesystem::path dir =
+      options.out_dir.empty() ? std::filesystem::path("out") / name : options.out_dir;
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+void writeSummary(const RunOptions& options, const std::filesystem::path& dir, const Json& summary) {
+  const std::string text = summary.dump();
+  std::ofstream(dir / "summary.json") << text << "\n";
+  if (options.json) std::cout << text << "\n";
+}
+
+}  // namespace taskframe::app

@@ -1,0 +1,61 @@
+// `taskframe run` and `taskframe check` dispatch on a task file's `kind:`; each kind registers
+// its runner and checker here.
+#include <iostream>
+
+#include "commands.hpp"
+#include "taskframe/model/robot_reader.hpp"
+
+namespace taskframe::app {
+namespace {
+
+struct TaskKind {
+  const char* name;
+  Runner run;
+  Checker check;
+};
+
+// One line per task kind.
+constexpr TaskKind kTaskKinds[] = {
+    {nullptr, nullptr, nullptr},
+};
+
+const TaskKind& findKind(const yaml::Reader& reader) {
+  const YAML::Node kind_node = reader.require(reader.root(), "kind", "the task");
+  const std::string kind = reader.string(kind_node, "kind");
+  std::string known;
+  for (const TaskKind& k : kTaskKinds) {
+    if (!k.name) continue;
+    if (kind == k.name) return k;
+    known += (known.empty() ? "" : ", ") + std::string(k.name);
+  }
+  reader.fail(kind_node, "unknown task kind '" + kind + "' (known: " + known + ")");
+}
+
+}  // namespace
+
+int runCommand(const RunOptions& options) {
+  const yaml::Reader reader = yaml::Reader::load(options.file);
+  return findKind(reader).run(reader, options);
+}
+
+int checkCommand(const std::filesystem::path& file) {
+  const yaml::Reader reader = yaml::Reader::load(file);
+  if (!reader.root().IsMap() || !reader.root()["kind"]) {
+    // Not a task: a robot file.
+    const model::RobotModel robot = model::readRobot(reader, reader.root());
+    std::cout << file.string() << ": robot '" << robot.name << "', " << robot.dof()
+              << " joints, " << (robot.usesJointCoordinates() ? "joint" : "absolute")
+              << " coordinates: ok\n";
+    for (const model::Body& b : robot.bodies) {
+      std::cout << "  " << b.name << ": "
+                << (b.type == model::JointType::kRevolute ? "revolute" : "prismatic")
+                << ", mass " << b.inertial.mass << " kg";
+      if (b.tau_max > 0) std::cout << ", limit " << b.tau_max;
+      std::cout << "\n";
+    }
+    return kExitOk;
+  }
+  return findKind(reader).check(reader);
+}
+
+}  // namespace taskframe::app

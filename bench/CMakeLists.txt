@@ -1,0 +1,12 @@
+find_package(benchmark REQUIRED)
+find_package(orocos_kdl REQUIRED)  # the peer the dynamics benchmarks are measured against
+
+# One benchmark program per source file in bench/.
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(source ${bench_sources})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE taskframe_sim benchmark::benchmark ${orocos_kdl_LIBRARIES})
+  target_include_directories(${name} PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  target_compile_definitions(${name} PRIVATE TASKFRAME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()

@@ -1,0 +1,22 @@
+#pragma once
+/// @file Recursive Newton–Euler inverse dynamics (Luh, Walker, Paul 1980; Siciliano et al.,
+/// Robotics, §7.5), in joint frames, O(n).
+
+#include <Eigen/Core>
+
+#include "taskframe/model/robot_model.hpp"
+#include "taskframe/model/workspace.hpp"
+
+namespace taskframe::dynamics {
+
+/// τ = M(q) q̈ + c(q, q̇) + g(q), in the robot's generalized coordinates (N, N·m). Result in
+/// ws.tau. With `with_gravity` false the g term is left out.
+const Eigen::VectorXd& rnea(const model::RobotModel& model, model::Workspace& ws,
+                            const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                            const Eigen::VectorXd& qdd, bool with_gravity = true);
+
+/// The forward (velocity and acceleration) pass of RNEA over ws.theta, ws.theta_dot and
+/// ws.theta_ddot, after forwardKinematics; `with_gravity` makes the base accelerate by −g.
+void forwardPass(const model::RobotModel& model, model::Workspace& ws, bool with_gravity);
+
+}  // namespace taskframe::dynamics

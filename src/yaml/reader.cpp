@@ -1,0 +1,224 @@
+#include "taskframe/yaml/reader.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <set>
+#include <sstream>
+
+namespace taskframe::yaml {
+
+SpecError::SpecError(Mark mark, std::string message)
+    : std::runtime_error(mark.file + ":" + std::to_string(mark.line) + ":" +
+                         std::to_string(mark.column) + ": error: " + message),
+      mark_(std::move(mark)),
+      message_(std::move(message)) {}
+
+Reader::Reader(YAML::Node root, std::filesystem::path path)
+    : root_(std::move(root)), path_(std::move(path)) {}
+
+namespace {
+
+Mark markFrom(const std::string& file, const YAML::Mark& m) {
+  // yaml-cpp counts from 0 and uses -1 for "no position".
+  return {file, m.line < 0 ? 0 : m.line + 1, m.column < 0 ? 0 : m.column + 1};
+}
+
+Reader parse(const std::string& text, const std::string& file_name,
+             std::function<Reader(YAML::Node)> make) {
+  try {
+    YAML::Node root = YAML::Load(text);
+    if (!root.IsDefined() || root.IsNull()) {
+      throw SpecError({file_name, 1, 1}, "the file is empty");
+    }
+    return make(root);
+  } catch (const YAML::ParserException& e) {
+    throw SpecError(markFrom(file_name, e.mark), "YAML syntax: " + e.msg);
+  }
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+}  // namespace
+
+Reader Reader::load(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw SpecError({file.string(), 0, 0}, "cannot open the file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse(text.str(), file.string(),
+               [&](YAML::Node root) { return Reader(std::move(root), file); });
+}
+
+Reader Reader::fromString(const std::string& text, const std::string& file_name) {
+  return parse(text, file_name,
+               [&](YAML::Node root) { return Reader(std::move(root), file_name); });
+}
+
+Mark Reader::mark(const YAML::Node& node) const { return markFrom(path_.string(), node.Mark()); }
+
+void Reader::fail(const YAML::Node& at, const std::string& message) const {
+  throw SpecError(mark(at), message);
+}
+
+void Reader::expectKeys(const YAML::Node& node, std::string_view what,
+                        std::initializer_list<std::string_view> allowed) const {
+  expectKeys(node, what, std::vector<std::string>(allowed.begin(), allowed.end()));
+}
+
+void Reader::expectKeys(const YAML::Node& node, std::string_view what,
+                        const std::vector<std::string>& allowed) const {
+  if (!node.IsMap()) fail(node, std::string(what) + " must be a map");
+  std::set<std::string> seen;
+  for (const auto& entry : node) {
+    const std::string key = entry.first.as<std::string>();
+    bool known = false;
+    for (const auto& a : allowed) known = known || a == key;
+    if (!known) {
+      fail(entry.first, "unknown key '" + key + "' in " + std::string(what) +
+                            " (allowed: " + joined(allowed) + ")");
+    }
+    if (!seen.insert(key).second) {
+      fail(entry.first, "duplicate key '" + key + "' in " + std::string(what));
+    }
+  }
+}
+
+YAML::Node Reader::require(const YAML::Node& map, std::string_view key,
+                           std::string_view what) const {
+  if (!map.IsMap()) fail(map, std::string(what) + " must be a map");
+  YAML::Node value = map[std::string(key)];
+  if (!value.IsDefined() || value.IsNull()) {
+    fail(map, "missing '" + std::string(key) + "' in " + std::string(what));
+  }
+  return value;
+}
+
+std::optional<YAML::Node> Reader::optional(const YAML::Node& map, std::string_view key) const {
+  if (!map.IsMap()) return std::nullopt;
+  YAML::Node value = map[std::string(key)];
+  if (!value.IsDefined() || value.IsNull()) return std::nullopt;
+  return value;
+}
+
+YAML::Node Reader::keyNode(const YAML::Node& map, std::string_view key) const {
+  if (map.IsMap()) {
+    for (const auto& entry : map) {
+      if (entry.first.as<std::string>() == key) return entry.first;
+    }
+  }
+  return map;
+}
+
+double Reader::number(const YAML::Node& node, std::string_view what) const {
+  if (!node.IsScalar()) fail(node, std::string(what) + " must be a number");
+  double value = 0;
+  try {
+    value = node.as<double>();
+  } catch (const YAML::Exception&) {
+    fail(node, std::string(what) + " must be a number, not '" + node.Scalar() + "'");
+  }
+  if (!std::isfinite(value)) fail(node, std::string(what) + " must be finite");
+  return value;
+}
+
+double Reader::positive(const YAML::Node& node, std::string_view what) const {
+  const double value = number(node, what);
+  if (value <= 0) fail(node, std::string(what) + " must be positive");
+  return value;
+}
+
+double Reader::nonNegative(const YAML::Node& node, std::string_view what) const {
+  const double value = number(node, what);
+  if (value < 0) fail(node, std::string(what) + " must not be negative");
+  return value;
+}
+
+int Reader::integer(const YAML::Node& node, std::string_view what) const {
+  if (!node.IsScalar()) fail(node, std::string(what) + " must be an integer");
+  try {
+    return node.as<int>();
+  } catch (const YAML::Exception&) {
+    fail(node, std::string(what) + " must be an integer, not '" + node.Scalar() + "'");
+  }
+}
+
+bool Reader::boolean(const YAML::Node& node, std::string_view what) const {
+  if (!node.IsScalar()) fail(node, std::string(what) + " must be true or false");
+  try {
+    return node.as<bool>();
+  } catch (const YAML::Exception&) {
+    fail(node, std::string(what) + " must be true or false, not '" + node.Scalar() + "'");
+  }
+}
+
+std::string Reader::string(const YAML::Node& node, std::string_view what) const {
+  if (!node.IsScalar()) fail(node, std::string(what) + " must be a string");
+  return node.Scalar();
+}
+
+std::string Reader::choice(const YAML::Node& node, std::string_view what,
+                           std::initializer_list<std::string_view> choices) const {
+  const std::string value = string(node, what);
+  std::vector<std::string> names;
+  for (const auto& c : choices) {
+    if (c == value) return value;
+    names.emplace_back(c);
+  }
+  fail(node, std::string(what) + " '" + value + "' is not one of: " + joined(names));
+}
+
+Eigen::VectorXd Reader::vector(const YAML::Node& node, std::string_view what, int size) const {
+  if (!node.IsSequence()) fail(node, std::string(what) + " must be a list of numbers");
+  const int n = static_cast<int>(node.size());
+  if (size >= 0 && n != size) {
+    fail(node, std::string(what) + " must have " + std::to_string(size) + " values, not " +
+                   std::to_string(n));
+  }
+  if (n == 0) fail(node, std::string(what) + " must not be empty");
+  Eigen::VectorXd out(n);
+  for (int i = 0; i < n; ++i) out[i] = number(node[i], what);
+  return out;
+}
+
+Eigen::Vector3d Reader::vector3(const YAML::Node& node, std::string_view what) const {
+  return vector(node, what, 3);
+}
+
+std::vector<Eigen::VectorXd> Reader::points(const YAML::Node& node, std::string_view what,
+                                            int cols) const {
+  if (!node.IsSequence() || node.size() == 0) {
+    fail(node, std::string(what) + " must be a non-empty list of points");
+  }
+  std::vector<Eigen::VectorXd> out;
+  for (const auto& p : node) out.push_back(vector(p, std::string(what) + " point", cols));
+  return out;
+}
+
+Eigen::Isometry3d Reader::pose(const YAML::Node& node, std::string_view what) const {
+  expectKeys(node, what, {"xyz", "rpy"});
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  if (auto xyz = optional(node, "xyz")) pose.translation() = vector3(*xyz, std::string(what) + " xyz");
+  if (auto rpy = optional(node, "rpy")) {
+    pose.linear() = rotationFromRpy(vector3(*rpy, std::string(what) + " rpy"));
+  }
+  return pose;
+}
+
+std::filesystem::path Reader::relativePath(const YAML::Node& node, std::string_view what) const {
+  const std::filesystem::path written = string(node, what);
+  return written.is_absolute() ? written : path_.parent_path() / written;
+}
+
+Eigen::Matrix3d rotationFromRpy(const Eigen::Vector3d& rpy) {
+  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+}  // namespace taskframe::yaml
