@@ -1,0 +1,82 @@
+#pragma once
+/// @file The `scene:`, `controller:`, `sensor:` and `sim:` sections of a `kind: hybrid` task
+/// (DESIGN.md, "Task files"; issue 4). Plain validated structs, read by readHybridSettings.
+///
+/// Ownership: the spec engineer wrote this file and src/task/hybrid_settings_reader.cpp; the
+/// hybrid engineer (issue 4) may add fields and keys here and in that reader. When you add a
+/// key: add the field with its default and unit here, read and validate it in the reader (add it
+/// to the section's expectKeys list), add it to schema/hybrid.schema.json and to
+/// docs/task-language.md. Do not add top-level keys here: the top level belongs to
+/// readHybridTask.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "taskframe/yaml/reader.hpp"
+
+namespace taskframe::task {
+
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+
+/// `scene:` — the world the payload is in.
+struct SceneSettings {
+  struct Plane {
+    double height = 0.0;    ///< m, world z of the plane's top face (normal +z_world)
+    double friction = 0.0;  ///< Coulomb coefficient, ≥ 0
+  };
+  struct Payload {
+    double radius = 0.04;  ///< m, cylinder radius
+    double height = 0.12;  ///< m, cylinder height (axis along the payload frame's z)
+    double mass = 0.8;     ///< kg, > 0
+    /// Payload frame in the tool frame. The payload frame's origin is the cylinder's centre,
+    /// its z axis the cylinder axis; the base face is at z = −height/2, so the task origin
+    /// `payload-base-center` is T_tool_payload · (0, 0, −height/2).
+    Eigen::Isometry3d T_tool_payload = Eigen::Isometry3d::Identity();
+  };
+  Plane plane;
+  Payload payload;
+};
+
+/// `controller:` — gains of the hybrid law (CONTROL.md). Axis order [x y z rx ry rz], task frame.
+struct ControllerSettings {
+  enum class Law {
+    kDecoupled,  ///< dynamically decoupled (inverse dynamics in the task frame), CONTROL.md 1–4
+    kRaibertCraig,  ///< τ = J_oᵀ A (S_v K (x_d − x) + S_f F*) + g(q), no decoupling
+  };
+  Law law = Law::kDecoupled;
+  Vector6d motion_kp = Vector6d::Constant(400.0);  ///< 1/s² on motion axes
+  Vector6d motion_kd = Vector6d::Constant(40.0);   ///< 1/s on motion axes
+  Vector6d force_kp = Vector6d::Constant(0.5);     ///< dimensionless, on force axes
+  Vector6d force_ki = Vector6d::Constant(20.0);    ///< 1/s, on force axes
+  /// |∫ (F_d − F̂) dt| is clamped to this (N·s, N·m·s), per axis: the anti-windup limit.
+  Vector6d force_windup = Vector6d::Constant(2.0);
+  double force_filter_hz = 50.0;  ///< cutoff of the first-order low-pass on the estimated wrench
+  double dls_damping = 0.01;      ///< λ of damped least squares near singularities
+};
+
+/// `sensor:` — the wrist force/torque sensor model.
+struct SensorSettings {
+  Vector6d bias = Vector6d::Zero();  ///< [N; N·m] added to every reading, sensor frame
+  double noise_force_sd = 0.0;       ///< N, white Gaussian per force component
+  double noise_torque_sd = 0.0;      ///< N·m, per torque component
+  double filter_hz = 0.0;            ///< first-order low-pass cutoff inside the sensor; 0 = none
+};
+
+/// `sim:` — the simulation run.
+struct SimSettings {
+  double dt = 0.001;      ///< s, > 0
+  double duration = 8.0;  ///< s, > 0; the run stops at the end of the last phase or here
+};
+
+struct HybridSettings {
+  SceneSettings scene;
+  ControllerSettings controller;
+  SensorSettings sensor;
+  SimSettings sim;
+};
+
+/// Reads the optional sections `scene`, `controller`, `sensor`, `sim` of `root` (a task map);
+/// absent sections and keys keep the defaults above. Throws yaml::SpecError.
+HybridSettings readHybridSettings(const yaml::Reader& reader, const YAML::Node& root);
+
+}  // namespace taskframe::task

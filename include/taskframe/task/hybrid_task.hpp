@@ -1,0 +1,170 @@
+#pragma once
+/// @file A validated `kind: hybrid` task (DESIGN.md, "Task files"; issue 3): task frame, natural
+/// and artificial constraints per axis, the derived selection matrices, the path, phases with
+/// completion conditions, expectations, and the scene/controller/sensor/sim settings. Plain
+/// structs: everything here has been checked by readHybridTask, nothing downstream sees YAML.
+///
+/// Frames: W world (= robot base), T task frame. Axis order [x y z rx ry rz] of T; twists
+/// [v; ω] are the payload's absolute twist at o_T, wrenches [f; m] what the payload applies to
+/// the environment at o_T, both in T's coordinates (CONTROL.md).
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "taskframe/model/robot_model.hpp"
+#include "taskframe/task/axes.hpp"
+#include "taskframe/task/contact_model.hpp"
+#include "taskframe/task/hybrid_settings.hpp"
+#include "taskframe/task/path.hpp"
+#include "taskframe/task/reference.hpp"
+#include "taskframe/yaml/reader.hpp"
+
+namespace taskframe::task {
+
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+
+/// `task_frame:` as written.
+struct TaskFrameSpec {
+  enum class Origin {
+    kPayloadBaseCenter,  ///< centre of the payload's base face (fixed on the payload)
+    kTool,               ///< the robot's tool frame origin
+    kWorldPoint,         ///< a fixed point in W (`origin: [x, y, z]`)
+  };
+  /// How one axis of T is given.
+  enum class AxisSource {
+    kPlaneNormal,  ///< +z of W (the plane's normal)
+    kPathTangent,  ///< the path tangent at the point nearest to o_T (moves with the path)
+    kVector,       ///< a fixed vector in W (`[x, y, z]`, or `world-x` … `-world-z`)
+    kDerived,      ///< not written: completes a right-handed frame from the other two
+  };
+  Origin origin = Origin::kPayloadBaseCenter;
+  Eigen::Vector3d origin_world = Eigen::Vector3d::Zero();  ///< m, for kWorldPoint
+  std::array<AxisSource, 3> axis_source{AxisSource::kDerived, AxisSource::kDerived,
+                                        AxisSource::kDerived};  ///< x, y, z
+  std::array<Eigen::Vector3d, 3> axis_world{Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
+                                            Eigen::Vector3d::UnitZ()};  ///< for kVector, unit
+  /// True when an axis is kPathTangent: R_world_task follows the path (ω_T = κ ṡ z_T).
+  bool moves_with_path = false;
+  /// R_world_task for a fixed frame, or at s = 0 for a moving one.
+  Eigen::Matrix3d R_world_task = Eigen::Matrix3d::Identity();
+
+  /// R_world_task at a path point: for a moving frame x_T = (t, 0), z_T = +z_W, y_T = z × x;
+  /// for a fixed frame the constant rotation. Allocation-free.
+  Eigen::Matrix3d rotationAt(const PathPoint& point) const;
+};
+
+/// The selection matrices, derived from the constraints (Raibert–Craig 1981; Mason 1981).
+struct Selection {
+  /// Diagonal over [x y z rx ry rz] of T: 1 = force-controlled (artificial constraint on the
+  /// wrench), 0 = motion-controlled.
+  Matrix6d S_f = Matrix6d::Zero();
+  Matrix6d S_v = Matrix6d::Identity();  ///< I − S_f
+  /// World-frame forms for a task rotation R: A S A^T with A = blockdiag(R, R) (non-diagonal
+  /// when T is rotated with respect to W).
+  Matrix6d forceWorld(const Eigen::Matrix3d& R_world_task) const;
+  Matrix6d motionWorld(const Eigen::Matrix3d& R_world_task) const;
+  bool isForce(Axis a) const { return S_f(index(a), index(a)) > 0.5; }
+};
+
+/// The artificial constraint of one axis: which quantity the controller imposes and its
+/// reference.
+struct ArtificialConstraint {
+  Quantity quantity = Quantity::kTwist;
+  Reference reference;
+};
+
+/// The natural constraint of one axis: the quantity that the contact holds at `value` (0 for
+/// every contact model; a hand-written one may give another constant).
+struct NaturalConstraint {
+  Quantity quantity = Quantity::kWrench;
+  double value = 0;
+  bool from_contact = false;  ///< implied by `contact:` (true) or written by hand only
+};
+
+/// A phase's completion condition (`until:`). A tree: leaves test one quantity, kAny/kAll
+/// combine their children.
+struct Condition {
+  enum class Type {
+    kBelow,    ///< `quantity` < threshold (e.g. {f_z: {below: -8}})
+    kAbove,    ///< `quantity` > threshold
+    kPathEnd,  ///< {path: end}: s has reached the path's length
+    kTime,     ///< {time: T}: T s since the phase started
+    kAny,
+    kAll,
+  };
+  Type type = Type::kTime;
+  AxisQuantity quantity;            ///< for kBelow/kAbove
+  double threshold = 0;             ///< for kBelow/kAbove (the quantity's unit), kTime (s)
+  std::vector<Condition> children;  ///< for kAny/kAll, non-empty
+};
+
+/// One phase: its own artificial constraints (the task's, overridden per axis), its selection,
+/// whether the contact holds in it, and when it ends.
+struct Phase {
+  std::string name;
+  /// False for phases in free space (tare, approach, lift-off): the contact's natural
+  /// constraints do not apply and every axis must be motion-controlled.
+  bool in_contact = true;
+  /// True when the phase follows the path (uses path-speed or ends with {path: end}).
+  bool follows_path = false;
+  std::array<ArtificialConstraint, kAxisCount> artificial;
+  std::array<bool, kAxisCount> overridden{};  ///< which axes the phase wrote itself
+  Selection selection;
+  Condition until;
+  /// Nominal duration (s) when it can be known from the spec ({time:}, {path: end}); else 0.
+  double nominal_duration = 0;
+};
+
+/// `expect:` — a bound on one logged quantity.
+struct Expectation {
+  std::string quantity;       ///< an axis quantity (v_x … m_z) or one of kExpectableQuantities
+  std::optional<double> rms;  ///< bound on the rms error (quantity − reference; or the value
+                              ///< itself when it has no reference), the quantity's unit
+  std::optional<double> max;  ///< bound on the max |error|
+  std::string phase;          ///< evaluated in this phase only; empty = the whole run
+  double settle = 0;          ///< s, ignored at the start of the phase (or run)
+};
+
+/// Quantities other than the twelve axis quantities that `expect:` may name (the hybrid
+/// runner logs them): path error (m), contact tilt (rad), contact moments about the base
+/// centre (N·m), centre-of-pressure margin (m).
+inline constexpr const char* kExpectableQuantities[] = {"path_error", "tilt", "contact_moment",
+                                                        "cop_margin"};
+
+struct HybridTask {
+  std::string name;
+  std::filesystem::path robot_path;  ///< as resolved relative to the task file
+  model::RobotModel robot;
+  HybridSettings settings;
+  TaskFrameSpec task_frame;
+  ContactModel contact;
+  std::array<NaturalConstraint, kAxisCount> natural;
+  /// The task-level artificial constraints (phases start from these).
+  std::array<ArtificialConstraint, kAxisCount> artificial;
+  /// Selection of the task-level constraints (for Exercise 3: diag(0, 0, 1, 1, 1, 0)).
+  Selection selection;
+  std::optional<Path> path;  ///< present when the file has `path:`
+  SpeedProfile path_speed;   ///< the nominal speed along the path (path-speed references)
+  /// At least one. A file without `phases:` gets one phase "main" with the task's constraints,
+  /// ending at {path: end} when there is a path, else at sim.duration.
+  std::vector<Phase> phases;
+  std::vector<Expectation> expect;
+  /// Sum of the phases' nominal durations (s); 0 when any is unknown.
+  double nominal_duration = 0;
+};
+
+/// Selection from a set of artificial constraints: S_f(i, i) = 1 where the artificial constraint
+/// is on the wrench.
+Selection selectionOf(const std::array<ArtificialConstraint, kAxisCount>& artificial);
+
+/// Reads and validates a `kind: hybrid` task (the root of `reader`). Every mistake throws
+/// yaml::SpecError at the offending node. The robot is read with model::readRobot from the
+/// `robot:` path, relative to the task file.
+HybridTask readHybridTask(const yaml::Reader& reader);
+
+}  // namespace taskframe::task

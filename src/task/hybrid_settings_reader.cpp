@@ -1,0 +1,102 @@
+// Reader of the scene/controller/sensor/sim sections of a hybrid task (hybrid_settings.hpp).
+// The hybrid engineer may add keys here: see the header's note.
+#include <cmath>
+
+#include "taskframe/task/hybrid_settings.hpp"
+
+namespace taskframe::task {
+namespace {
+
+/// A per-axis gain: one number for all six axes, or a list of six [x y z rx ry rz].
+Vector6d gains(const yaml::Reader& r, const YAML::Node& node, const std::string& what) {
+  if (node.IsScalar()) return Vector6d::Constant(r.nonNegative(node, what));
+  const Eigen::VectorXd v = r.vector(node, what, 6);
+  for (int i = 0; i < 6; ++i) {
+    if (v(i) < 0) r.fail(node[i], what + " must be >= 0 (got " + std::to_string(v(i)) + ")");
+  }
+  return v;
+}
+
+SceneSettings readScene(const yaml::Reader& r, const YAML::Node& node) {
+  SceneSettings s;
+  r.expectKeys(node, "scene", {"plane", "payload"});
+  if (auto plane = r.optional(node, "plane")) {
+    r.expectKeys(*plane, "scene.plane", {"height", "friction"});
+    if (auto v = r.optional(*plane, "height")) s.plane.height = r.number(*v, "plane height");
+    if (auto v = r.optional(*plane, "friction"))
+      s.plane.friction = r.nonNegative(*v, "plane friction");
+  }
+  if (auto payload = r.optional(node, "payload")) {
+    r.expectKeys(*payload, "scene.payload", {"shape", "radius", "height", "mass", "grasp"});
+    if (auto v = r.optional(*payload, "shape")) r.choice(*v, "payload shape", {"cylinder"});
+    if (auto v = r.optional(*payload, "radius"))
+      s.payload.radius = r.positive(*v, "payload radius");
+    if (auto v = r.optional(*payload, "height"))
+      s.payload.height = r.positive(*v, "payload height");
+    if (auto v = r.optional(*payload, "mass")) s.payload.mass = r.positive(*v, "payload mass");
+    if (auto v = r.optional(*payload, "grasp"))
+      s.payload.T_tool_payload = r.pose(*v, "payload grasp");
+  }
+  return s;
+}
+
+ControllerSettings readController(const yaml::Reader& r, const YAML::Node& node) {
+  ControllerSettings c;
+  r.expectKeys(node, "controller", {"law", "motion", "force", "force_filter_hz", "dls_damping"});
+  if (auto v = r.optional(node, "law")) {
+    c.law = r.choice(*v, "controller law", {"decoupled", "raibert-craig"}) == "decoupled"
+                ? ControllerSettings::Law::kDecoupled
+                : ControllerSettings::Law::kRaibertCraig;
+  }
+  if (auto m = r.optional(node, "motion")) {
+    r.expectKeys(*m, "controller.motion", {"kp", "kd"});
+    if (auto v = r.optional(*m, "kp")) c.motion_kp = gains(r, *v, "motion kp");
+    if (auto v = r.optional(*m, "kd")) c.motion_kd = gains(r, *v, "motion kd");
+  }
+  if (auto f = r.optional(node, "force")) {
+    r.expectKeys(*f, "controller.force", {"kp", "ki", "windup"});
+    if (auto v = r.optional(*f, "kp")) c.force_kp = gains(r, *v, "force kp");
+    if (auto v = r.optional(*f, "ki")) c.force_ki = gains(r, *v, "force ki");
+    if (auto v = r.optional(*f, "windup")) c.force_windup = gains(r, *v, "force windup");
+  }
+  if (auto v = r.optional(node, "force_filter_hz"))
+    c.force_filter_hz = r.positive(*v, "force_filter_hz");
+  if (auto v = r.optional(node, "dls_damping")) c.dls_damping = r.nonNegative(*v, "dls_damping");
+  return c;
+}
+
+SensorSettings readSensor(const yaml::Reader& r, const YAML::Node& node) {
+  SensorSettings s;
+  r.expectKeys(node, "sensor", {"bias", "noise", "filter_hz"});
+  if (auto v = r.optional(node, "bias")) s.bias = r.vector(*v, "sensor bias", 6);
+  if (auto n = r.optional(node, "noise")) {
+    r.expectKeys(*n, "sensor.noise", {"force_sd", "torque_sd"});
+    if (auto v = r.optional(*n, "force_sd")) s.noise_force_sd = r.nonNegative(*v, "force_sd");
+    if (auto v = r.optional(*n, "torque_sd")) s.noise_torque_sd = r.nonNegative(*v, "torque_sd");
+  }
+  if (auto v = r.optional(node, "filter_hz")) s.filter_hz = r.nonNegative(*v, "sensor filter_hz");
+  return s;
+}
+
+SimSettings readSim(const yaml::Reader& r, const YAML::Node& node) {
+  SimSettings s;
+  r.expectKeys(node, "sim", {"dt", "duration"});
+  if (auto v = r.optional(node, "dt")) s.dt = r.positive(*v, "sim dt");
+  if (auto v = r.optional(node, "duration")) s.duration = r.positive(*v, "sim duration");
+  if (s.dt > s.duration) r.fail(node, "sim dt must not exceed the duration");
+  return s;
+}
+
+}  // namespace
+
+HybridSettings readHybridSettings(const yaml::Reader& reader, const YAML::Node& root) {
+  HybridSettings settings;
+  if (auto n = reader.optional(root, "scene")) settings.scene = readScene(reader, *n);
+  if (auto n = reader.optional(root, "controller"))
+    settings.controller = readController(reader, *n);
+  if (auto n = reader.optional(root, "sensor")) settings.sensor = readSensor(reader, *n);
+  if (auto n = reader.optional(root, "sim")) settings.sim = readSim(reader, *n);
+  return settings;
+}
+
+}  // namespace taskframe::task
