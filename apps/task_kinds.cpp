@@ -6,6 +6,9 @@
 #include "taskframe/model/robot_reader.hpp"
 
 namespace taskframe::app {
+
+int runKinematic(const yaml::Reader& reader, const RunOptions& options);  // run_kinematic.cpp
+int checkKinematic(const yaml::Reader& reader);
 namespace {
 
 struct TaskKind {
@@ -16,6 +19,7 @@ struct TaskKind {
 
 // One line per task kind.
 constexpr TaskKind kTaskKinds[] = {
+    {"kinematic", runKinematic, checkKinematic},
     {nullptr, nullptr, nullptr},
 };
 
