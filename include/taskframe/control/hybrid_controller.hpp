@@ -1,0 +1,144 @@
+#pragma once
+/// @file The hybrid force/motion controller in the task frame (docs/hybrid-control.md; CONTROL.md;
+/// Khatib 1987; Raibert–Craig 1981; De Luca, Robotics 2, "Hybrid force/velocity control").
+///
+/// Frames: W world (the model is placed so its base frame is W), T task frame with origin o_T at
+/// the payload's base centre. Twists [v; ω] are the payload's absolute twist at o_T, wrenches
+/// [f; m] what the payload applies to the environment at o_T; both in T's coordinates.
+///
+/// The controller sees only q, q̇ and the wrist sensor (the wrench the payload applies to the
+/// flange, tool axes, about the tool origin). Its step allocates nothing and throws nothing; all
+/// scratch is preallocated at construction. Six-joint arms only (J_o square); near singularities
+/// the joint acceleration is found by damped least squares.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <array>
+
+#include "taskframe/model/payload.hpp"
+#include "taskframe/model/robot_model.hpp"
+#include "taskframe/model/workspace.hpp"
+#include "taskframe/spatial/types.hpp"
+#include "taskframe/task/hybrid_settings.hpp"
+#include "taskframe/task/hybrid_task.hpp"
+#include "taskframe/task/path.hpp"
+
+namespace taskframe::control {
+
+using spatial::Matrix6d;
+using spatial::Vector6d;
+using Vector6i = Eigen::Matrix<int, 6, 1>;
+
+/// The rigidly gripped payload as the controller knows it.
+struct GrippedPayload {
+  model::PayloadInertial inertial;  ///< payload frame
+  Eigen::Isometry3d T_tool_payload = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d p_payload_base = Eigen::Vector3d::Zero();  ///< o_T in the payload frame, m
+};
+
+/// What the phase sequencer asks of the controller for one step, per axis of T.
+struct AxisCommand {
+  std::array<bool, 6> force{};             ///< S_f diagonal: true = force-controlled
+  Vector6d twist_ref = Vector6d::Zero();   ///< V_d on motion axes, T coordinates
+  Vector6d accel_ref = Vector6d::Zero();   ///< V̇_d on motion axes
+  Vector6d wrench_ref = Vector6d::Zero();  ///< F_d on force axes
+  /// Follow the path: the x error is s_ref − s and the y error the lateral offset; otherwise x and
+  /// y track a desired point integrated from the reference twist.
+  bool follow_path = false;
+  double s_ref = 0;  ///< m, progress reference along the path
+};
+
+/// What the controller measured and computed in its last step (for phases, faults and logs).
+struct ControllerState {
+  Eigen::Isometry3d T_world_task = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d T_world_payload = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d T_world_tool = Eigen::Isometry3d::Identity();
+  Vector6d twist_task = Vector6d::Zero();       ///< V_T from q, q̇
+  Vector6d wrench_task = Vector6d::Zero();      ///< F̂_T: tared, compensated, filtered
+  Vector6d wrench_task_raw = Vector6d::Zero();  ///< the same before the filter
+  Vector6d error_task = Vector6d::Zero();       ///< e_T on the motion axes (m, rad)
+  Vector6d wrench_command = Vector6d::Zero();   ///< F* on the force axes
+  task::PathPoint path_point;  ///< closest path point to o_T (s, lateral, tangent, κ)
+  double path_error = 0;       ///< m, |lateral offset|
+  double sigma_min = 0;        ///< smallest singular value estimate of J_o
+  bool dls_active = false;
+  bool finite = true;  ///< false when a NaN or Inf appeared (the runner stops)
+};
+
+class HybridController {
+ public:
+  /// `robot` is the arm alone with its base at T_world_base; `path` (may be null for tasks without
+  /// one) must outlive the controller. Throws std::invalid_argument unless the arm has 6 joints.
+  HybridController(const model::RobotModel& robot, const Eigen::Isometry3d& T_world_base,
+                   const GrippedPayload& payload, const task::ControllerSettings& gains,
+                   const task::TaskFrameSpec& task_frame, const task::Path* path, double dt);
+
+  /// The arm with the payload merged into its last link, placed in W.
+  const model::RobotModel& model() const { return model_; }
+
+  /// Starts from the measured state: desired pose = measured pose, integrators and filters
+  /// cleared, s hint from the closest path point. Call once before the first step.
+  void reset(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Vector6d& sensor);
+  /// Jump-free phase switch: desired pose = measured pose; force integrators cleared (the phase
+  /// sequencer blends the force reference from the measured wrench).
+  void restartTargets();
+
+  /// Taring: averages (reading − the reading predicted for a free payload) into the bias.
+  void beginTare();
+  void endTare();
+  bool taring() const { return taring_; }
+  const Vector6d& sensorBias() const { return bias_sensor_; }
+
+  /// One control step at the sampled state. Returns τ (N·m). Allocation-free, never throws.
+  const Vector6d& step(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Vector6d& sensor,
+                       const AxisCommand& command);
+
+  const ControllerState& state() const { return state_; }
+  /// Steps in which damped least squares was active since reset.
+  long dlsSteps() const { return dls_steps_; }
+
+  /// The contact wrench at o_T in W ([f; m], what the payload applies to the environment) from a
+  /// sensor reading and the payload's motion (Newton–Euler on the payload; CONTROL.md).
+  Vector6d contactWrenchWorld(const Vector6d& sensor_tool, const Vector6d& accel_world_o) const;
+  /// The reading of a free payload (no contact) for the current pose and motion.
+  Vector6d freeSensorReading(const Vector6d& accel_world_o) const;
+
+ private:
+  void kinematics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
+
+  model::RobotModel model_;
+  model::Workspace ws_;
+  GrippedPayload payload_;
+  task::ControllerSettings gains_;
+  task::TaskFrameSpec task_frame_;
+  const task::Path* path_;
+  double dt_;
+  int last_;
+  Eigen::Vector3d p_link_o_;           // o_T in the last body's file link frame
+  Eigen::Vector3d p_joint_o_;          // o_T in the last joint frame
+  Eigen::Isometry3d T_joint_payload_;  // payload frame in the last joint frame
+  Eigen::Isometry3d T_joint_tool_;
+  double filter_alpha_;
+  Vector6d lambda0_;  // Raibert–Craig: diagonal task inertia at reset (kg, kg·m²)
+
+  // Per-step scratch and state (fixed size: no allocation).
+  Matrix6d J_, M_;
+  Vector6d n_, jdot_qdot_, twist_world_, qdd_, qdd_prev_, qd_prev_, tau_, accel_world_;
+  Eigen::PartialPivLU<Matrix6d> lu_;
+  Eigen::LLT<Matrix6d> llt_;
+  Eigen::Vector3d p_desired_;
+  Eigen::Matrix3d R_desired_;
+  Vector6d integral_ = Vector6d::Zero();
+  Vector6d wrench_filtered_ = Vector6d::Zero();
+  bool filter_primed_ = false;
+  Vector6d bias_sensor_ = Vector6d::Zero();
+  Vector6d bias_sum_ = Vector6d::Zero();
+  long bias_count_ = 0;
+  bool taring_ = false;
+  double s_hint_ = 0;
+  long dls_steps_ = 0;
+  ControllerState state_;
+};
+
+}  // namespace taskframe::control

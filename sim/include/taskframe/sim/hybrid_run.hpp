@@ -1,0 +1,95 @@
+#pragma once
+/// @file The simulation of a `kind: hybrid` task with the cylinder scene (issue 4): builds the
+/// UR5e-with-payload plant in Bullet, solves the start pose, checks that the path is reachable,
+/// runs the phases under the hybrid controller at the task's dt, enforces the torque limits and
+/// logs every controlled and constrained quantity in the task frame with the ground truth.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "taskframe/control/hybrid_phases.hpp"
+#include "taskframe/task/hybrid_task.hpp"
+
+namespace taskframe::sim {
+
+class ReplayRecorder;
+
+/// Scripted disturbances for the decoupling and fault tests (times in s of simulated time).
+struct HybridDisturbances {
+  double plane_drop_time = -1;                                ///< < 0: none
+  double plane_drop_depth = 0.01;                             ///< m
+  double push_start = -1;                                     ///< < 0: none
+  double push_duration = 0;                                   ///< s
+  Eigen::Vector3d push_force_task = Eigen::Vector3d::Zero();  ///< N, task axes at push time
+};
+
+struct HybridRunOptions {
+  HybridDisturbances disturbances;
+  /// Pose of the robot's base in the world (the frame-invariance test rotates the scene).
+  Eigen::Isometry3d T_world_base = Eigen::Isometry3d::Identity();
+  /// Height (m) of the base face above the plane at the start (the approach closes it).
+  double start_clearance = 0.01;
+  int ring_spheres = 8;
+  double sphere_radius = 0.002;
+  /// Joint seed for the start pose (empty: a tool-down seed for six-joint arms).
+  Eigen::VectorXd q_seed;
+};
+
+/// A column-oriented table kept in memory during the run and written as CSV at the end.
+class HybridLog {
+ public:
+  int add(const std::string& name);
+  void reserve(std::size_t rows);
+  void beginRow();
+  void set(int column, double value) { data_[row_start_ + column] = value; }
+  std::size_t rows() const { return rows_; }
+  int columns() const { return static_cast<int>(names_.size()); }
+  const std::vector<std::string>& names() const { return names_; }
+  /// Column index by name; -1 when absent.
+  int find(const std::string& name) const;
+  double at(std::size_t row, int column) const { return data_[row * names_.size() + column]; }
+  /// The text column `phase` comes from `phase_names[phase index column]`.
+  void write(const std::string& file, int phase_column,
+             const std::vector<std::string>& phase_names) const;
+
+ private:
+  std::vector<std::string> names_;
+  std::vector<double> data_;
+  std::size_t rows_ = 0;
+  std::size_t row_start_ = 0;
+};
+
+struct HybridRunResult {
+  bool completed = false;  ///< the last phase ended (or the run reached sim.duration)
+  bool diverged = false;   ///< NaN/Inf in the state or the torques
+  std::string failure;     ///< why the run failed (diverged, unreachable)
+  std::optional<std::string> unreachable;  ///< the first unreachable path point, if any
+  std::vector<control::PhaseRecord> phases;
+  std::vector<std::string> phase_names;  ///< index → name, for the log's phase column
+  bool contact_lost = false;
+  double contact_lost_at = -1;   ///< s (detected by the controller's sensor estimate)
+  double plane_dropped_at = -1;  ///< s
+  long dls_steps = 0;
+  long saturated_steps = 0;
+  std::vector<long> saturated_per_joint;
+  long steps = 0;
+  double sim_time = 0;
+  double wall_time = 0;           ///< s of the stepping loop
+  double real_time_factor = 0;    ///< sim_time / wall_time
+  double controller_step_us = 0;  ///< mean
+  double bullet_step_us = 0;      ///< mean World::step
+  double sensing_us = 0;          ///< mean ground truth + sensor
+  double logging_us = 0;          ///< mean
+  Eigen::VectorXd q_start;
+  HybridLog log;
+  int phase_column = -1;
+};
+
+/// Runs the task. Never throws for a run that fails; bad tasks are rejected by the reader.
+HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& options = {},
+                          ReplayRecorder* replay = nullptr);
+
+}  // namespace taskframe::sim

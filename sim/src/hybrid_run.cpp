@@ -1,0 +1,386 @@
+#include "taskframe/sim/hybrid_run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+#include "taskframe/control/hybrid_controller.hpp"
+#include "taskframe/control/hybrid_ik.hpp"
+#include "taskframe/kinematics/forward_kinematics.hpp"
+#include "taskframe/model/payload.hpp"
+#include "taskframe/sim/cylinder_scene.hpp"
+#include "taskframe/sim/replay_recorder.hpp"
+#include "taskframe/sim/robot_body.hpp"
+#include "taskframe/sim/world.hpp"
+#include "taskframe/sim/wrist_sensor.hpp"
+
+namespace taskframe::sim {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kPi = 3.14159265358979323846;
+/// After a contact loss the run goes on this long (s) to show the safe hold.
+constexpr double kHoldShowTime = 0.3;
+/// Samples of the moving average of the ground-truth normal force (10 ms at 1 kHz; issue 4).
+constexpr double kForceAverageWindow = 0.010;
+
+using Clock = std::chrono::steady_clock;
+double microseconds(Clock::duration d) {
+  return std::chrono::duration<double, std::micro>(d).count();
+}
+
+}  // namespace
+
+int HybridLog::add(const std::string& name) {
+  names_.push_back(name);
+  return static_cast<int>(names_.size()) - 1;
+}
+
+void HybridLog::reserve(std::size_t rows) { data_.reserve(rows * names_.size()); }
+
+void HybridLog::beginRow() {
+  row_start_ = data_.size();
+  data_.resize(data_.size() + names_.size(), kNaN);
+  ++rows_;
+}
+
+int HybridLog::find(const std::string& name) const {
+  for (std::size_t i = 0; i < names_.size(); ++i)
+    if (names_[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
+void HybridLog::write(const std::string& file, int phase_column,
+                      const std::vector<std::string>& phase_names) const {
+  std::ofstream out(file);
+  for (std::size_t c = 0; c < names_.size(); ++c) out << (c ? "," : "") << names_[c];
+  out << "\n" << std::setprecision(9);
+  for (std::size_t r = 0; r < rows_; ++r) {
+    for (std::size_t c = 0; c < names_.size(); ++c) {
+      if (c) out << ',';
+      const double v = at(r, static_cast<int>(c));
+      if (static_cast<int>(c) == phase_column) {
+        const int i = static_cast<int>(v);
+        out << (i >= 0 && i < static_cast<int>(phase_names.size()) ? phase_names[i] : "");
+      } else if (std::isfinite(v)) {
+        out << v;
+      }
+    }
+    out << '\n';
+  }
+}
+
+HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& options,
+                          ReplayRecorder* replay) {
+  HybridRunResult result;
+  const task::HybridSettings& settings = task.settings;
+  const task::SceneSettings::Payload& payload_spec = settings.scene.payload;
+  const double dt = settings.sim.dt;
+  const double plane_z = settings.scene.plane.height;
+
+  control::GrippedPayload payload;
+  payload.inertial =
+      model::solidCylinder(payload_spec.mass, payload_spec.radius, payload_spec.height);
+  payload.T_tool_payload = payload_spec.T_tool_payload;
+  payload.p_payload_base = Eigen::Vector3d(0, 0, -0.5 * payload_spec.height);
+
+  // Start pose: the base centre `start_clearance` above the path's start, base face down, payload
+  // x along the path's initial tangent (task frame at s = 0).
+  const model::RobotModel arm_world = model::placedAt(task.robot, options.T_world_base);
+  control::LastBodyFrame base_frame;
+  const Eigen::Isometry3d T_joint_payload = arm_world.T_last_tool * payload.T_tool_payload;
+  base_frame.p_joint = T_joint_payload * payload.p_payload_base;
+  base_frame.R_joint = T_joint_payload.linear();
+  Eigen::Vector2d start_xy = Eigen::Vector2d::Zero();
+  Eigen::Vector2d start_tangent = Eigen::Vector2d::UnitX();
+  if (task.path) {
+    const task::PathPoint p0 = task.path->at(0.0);
+    start_xy = p0.position;
+    start_tangent = p0.tangent;
+  }
+  Eigen::Matrix3d R_start;
+  R_start.col(0) << start_tangent.x(), start_tangent.y(), 0;
+  R_start.col(2) = Eigen::Vector3d::UnitZ();
+  R_start.col(1) = R_start.col(2).cross(R_start.col(0));
+  Eigen::Isometry3d T_start = Eigen::Isometry3d::Identity();
+  T_start.linear() = R_start;
+  T_start.translation() << start_xy.x(), start_xy.y(), plane_z + options.start_clearance;
+  Eigen::VectorXd seed = options.q_seed;
+  if (seed.size() != task.robot.dof()) {
+    seed = Eigen::VectorXd::Zero(task.robot.dof());
+    if (task.robot.dof() == 6) seed << 0, -kPi / 2, kPi / 2, -kPi / 2, -kPi / 2, 0;
+    const Eigen::Matrix3d& Rb = options.T_world_base.linear();
+    seed[0] += std::atan2(Rb(1, 0), Rb(0, 0));
+  }
+  const control::IkSolution start = control::solveFramePose(arm_world, base_frame, T_start, seed);
+  if (!start.converged) {
+    std::ostringstream m;
+    m << "the start pose above the path start (" << start_xy.x() << ", " << start_xy.y()
+      << ") is out of reach (" << start.position_error * 1000 << " mm away)";
+    result.unreachable = m.str();
+    result.failure = m.str();
+    return result;
+  }
+  result.q_start = start.q;
+  if (task.path) {
+    if (const auto bad = control::firstUnreachable(arm_world, base_frame, *task.path, plane_z,
+                                                   R_start, start.q)) {
+      std::ostringstream m;
+      m << "path point s = " << bad->s << " m at (" << bad->point.x() << ", " << bad->point.y()
+        << ") is unreachable: " << bad->reason;
+      result.unreachable = m.str();
+      result.failure = m.str();
+      return result;
+    }
+  }
+
+  // The plant.
+  WorldOptions world_options;
+  world_options.dt = dt;
+  World world(arm_world.gravity, world_options);
+  RobotBody robot(world, arm_world);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(task.robot.dof());
+  robot.setState(start.q, zero);
+  CylinderSceneOptions scene_options;
+  scene_options.plane_height = plane_z;
+  scene_options.plane_friction = settings.scene.plane.friction;
+  scene_options.radius = payload_spec.radius;
+  scene_options.height = payload_spec.height;
+  scene_options.mass = payload_spec.mass;
+  scene_options.T_tool_payload = payload_spec.T_tool_payload;
+  scene_options.ring_spheres = options.ring_spheres;
+  scene_options.sphere_radius = options.sphere_radius;
+  CylinderScene scene(world, robot, scene_options);
+  WristSensor sensor(settings.sensor, dt);
+
+  // The controller (no Bullet inside).
+  const task::Path* path = task.path ? &*task.path : nullptr;
+  control::HybridController controller(task.robot, options.T_world_base, payload,
+                                       settings.controller, task.task_frame, path, dt);
+  control::HybridPhases phases(task, dt);
+
+  // The log.
+  HybridLog& log = result.log;
+  const int c_t = log.add("t");
+  result.phase_column = log.add("phase");
+  const int c_s = log.add("s");
+  const int c_s_ref = log.add("s_ref");
+  const int c_path = log.add("path_error");
+  const int c_kappa = log.add("curvature");
+  int c_twist[6], c_twist_ref[6], c_wrench[6], c_wrench_ref[6], c_est[6], c_sensor[6];
+  const char* twist_names[6] = {"v_x", "v_y", "v_z", "w_x", "w_y", "w_z"};
+  const char* wrench_names[6] = {"f_x", "f_y", "f_z", "m_x", "m_y", "m_z"};
+  for (int i = 0; i < 6; ++i) {
+    c_twist[i] = log.add(twist_names[i]);
+    c_twist_ref[i] = log.add(std::string(twist_names[i]) + "_ref");
+  }
+  for (int i = 0; i < 6; ++i) {
+    c_wrench[i] = log.add(wrench_names[i]);
+    c_wrench_ref[i] = log.add(std::string(wrench_names[i]) + "_ref");
+  }
+  const int c_fz_avg = log.add("f_z_avg10ms");
+  for (int i = 0; i < 6; ++i) c_est[i] = log.add(std::string("est_") + wrench_names[i]);
+  const int c_points = log.add("contact_points");
+  const int c_cop = log.add("cop_margin");
+  const int c_tilt = log.add("tilt");
+  const int c_moment = log.add("contact_moment");
+  const int c_lateral_est = log.add("path_error_est");
+  const int n = task.robot.dof();
+  std::vector<int> c_q(n), c_tau(n);
+  for (int j = 0; j < n; ++j) c_q[j] = log.add("q" + std::to_string(j + 1));
+  for (int j = 0; j < n; ++j) c_tau[j] = log.add("tau" + std::to_string(j + 1));
+  for (int i = 0; i < 6; ++i) c_sensor[i] = log.add(std::string("sensor_") + wrench_names[i]);
+  const int c_dls = log.add("dls_active");
+  const int c_sat = log.add("saturated_joints");
+  const int max_steps = static_cast<int>(std::ceil(settings.sim.duration / dt - 1e-9));
+  log.reserve(static_cast<std::size_t>(max_steps) + 1);
+
+  for (const task::Phase& p : task.phases) result.phase_names.push_back(p.name);
+  result.phase_names.push_back("hold");
+  result.phase_names.push_back("done");
+  const int hold_index = static_cast<int>(task.phases.size());
+
+  if (replay) {
+    replay->addRobot(arm_world);
+    ReplayBody cyl;
+    cyl.name = "payload";
+    cyl.shape = ReplayShape::kCylinder;
+    cyl.size = Eigen::Vector3d(payload_spec.radius, payload_spec.height, 0);
+    replay->addBody(cyl);
+    replay->setPlane(Eigen::Vector3d(0, 0, plane_z), Eigen::Vector3d::UnitZ());
+    if (path) {
+      std::vector<Eigen::Vector3d> pts;
+      const int k = std::max(2, static_cast<int>(path->length() / 0.005));
+      for (int i = 0; i <= k; ++i) {
+        const task::PathPoint pp = path->at(path->length() * i / k);
+        pts.emplace_back(pp.position.x(), pp.position.y(), plane_z);
+      }
+      replay->setPath(pts);
+    }
+    replay->reserve(settings.sim.duration);
+  }
+  const int payload_replay = replay ? static_cast<int>(replay->bodyCount()) - 1 : -1;
+  model::Workspace replay_ws(arm_world);
+
+  Eigen::VectorXd q(n), qd(n), tau(n);
+  result.saturated_per_joint.assign(n, 0);
+  const int average_samples = std::max(1, static_cast<int>(std::lround(kForceAverageWindow / dt)));
+  std::vector<double> fz_ring(average_samples, 0.0);
+  int fz_count = 0;
+  double fz_sum = 0;
+  double hold_until = -1;
+  double controller_us = 0, bullet_us = 0, sensing_us = 0, logging_us = 0;
+
+  robot.jointPositions(q);
+  robot.jointVelocities(qd);
+  Eigen::Matrix<double, 6, 1> exact = scene.weldWrenchTool();
+  controller.reset(q, qd, sensor.read(exact));
+
+  const Clock::time_point loop_start = Clock::now();
+  long step = 0;
+  for (; step < max_steps; ++step) {
+    const double t = step * dt;
+    const Clock::time_point t0 = Clock::now();
+    robot.jointPositions(q);
+    robot.jointVelocities(qd);
+    const Eigen::Matrix<double, 6, 1>& reading = sensor.read(scene.weldWrenchTool());
+    const control::AxisCommand& command = phases.update(t, controller);
+    if (phases.finished()) break;
+    if (phases.holding()) {
+      if (!result.contact_lost) {
+        result.contact_lost = true;
+        result.contact_lost_at = phases.contactLostAt();
+        hold_until = t + kHoldShowTime;
+      }
+      if (t >= hold_until) break;
+    }
+    const Eigen::Matrix<double, 6, 1>& tau6 = controller.step(q, qd, reading, command);
+    const control::ControllerState& cs = controller.state();
+    if (!cs.finite || !q.allFinite() || !qd.allFinite()) {
+      result.diverged = true;
+      result.failure =
+          "the run diverged (non-finite state or torque) at t = " + std::to_string(t) + " s";
+      break;
+    }
+    int saturated = 0;
+    for (int j = 0; j < n; ++j) {
+      const double limit = task.robot.bodies[j].tau_max;
+      tau[j] = tau6[j];
+      if (limit > 0 && std::abs(tau[j]) > limit) {
+        tau[j] = std::copysign(limit, tau[j]);
+        ++saturated;
+        ++result.saturated_per_joint[j];
+      }
+    }
+    if (saturated) ++result.saturated_steps;
+    const Clock::time_point t1 = Clock::now();
+    robot.applyTorques(tau);
+    // Disturbances.
+    const HybridDisturbances& d = options.disturbances;
+    if (d.plane_drop_time >= 0 && result.plane_dropped_at < 0 &&
+        t >= d.plane_drop_time - 0.5 * dt) {
+      scene.setPlaneHeight(plane_z - d.plane_drop_depth);
+      result.plane_dropped_at = t;
+    }
+    if (d.push_start >= 0 && t >= d.push_start - 0.5 * dt &&
+        t < d.push_start + d.push_duration - 0.5 * dt) {
+      scene.pushPayload(cs.T_world_task.linear() * d.push_force_task);
+    }
+    const Eigen::Vector3d base_before = scene.baseCenter();
+    const Clock::time_point t2 = Clock::now();
+    world.step();
+    const Clock::time_point t3 = Clock::now();
+
+    // Ground truth in the task frame at the path point nearest to the true base centre.
+    const ContactWrench contact = scene.contact(base_before);
+    const Eigen::Vector3d base_now = scene.baseCenter();
+    task::PathPoint gt_point;
+    Eigen::Matrix3d R_wt = task.task_frame.R_world_task;
+    if (path) {
+      gt_point = path->closestPoint(base_now.head<2>(), cs.path_point.s, 0.05);
+      R_wt = task.task_frame.rotationAt(gt_point);
+    }
+    Eigen::Matrix<double, 6, 1> twist_world = scene.payloadTwistAt(base_now);
+    Eigen::Matrix<double, 6, 1> twist_task, wrench_task;
+    twist_task << R_wt.transpose() * twist_world.head<3>(),
+        R_wt.transpose() * twist_world.tail<3>();
+    wrench_task << R_wt.transpose() * contact.force_world, R_wt.transpose() * contact.moment_world;
+    const Eigen::Isometry3d T_world_payload = scene.payloadPose();
+    const double tilt = std::acos(std::clamp(T_world_payload.linear()(2, 2), -1.0, 1.0));
+    fz_sum += wrench_task[2] - fz_ring[fz_count % average_samples];
+    fz_ring[fz_count % average_samples] = wrench_task[2];
+    ++fz_count;
+    const double fz_avg = fz_sum / std::min(fz_count, average_samples);
+    const Clock::time_point t4 = Clock::now();
+
+    log.beginRow();
+    log.set(c_t, t + dt);
+    log.set(result.phase_column, phases.holding() ? hold_index : phases.phaseIndex());
+    log.set(c_s, gt_point.s);
+    log.set(c_s_ref, command.follow_path ? command.s_ref : kNaN);
+    log.set(c_path, gt_point.lateral);
+    log.set(c_kappa, gt_point.curvature);
+    for (int i = 0; i < 6; ++i) {
+      log.set(c_twist[i], twist_task[i]);
+      log.set(c_wrench[i], wrench_task[i]);
+      if (command.force[i]) {
+        log.set(c_wrench_ref[i], command.wrench_ref[i]);
+      } else {
+        log.set(c_twist_ref[i], command.twist_ref[i]);
+      }
+      log.set(c_est[i], cs.wrench_task[i]);
+      log.set(c_sensor[i], reading[i]);
+    }
+    log.set(c_fz_avg, fz_avg);
+    log.set(c_points, contact.points);
+    log.set(c_cop, contact.points > 0 ? contact.cop_margin : kNaN);
+    log.set(c_tilt, tilt);
+    log.set(c_moment, contact.points > 0 ? std::hypot(wrench_task[3], wrench_task[4]) : kNaN);
+    log.set(c_lateral_est, cs.path_point.lateral);
+    for (int j = 0; j < n; ++j) {
+      log.set(c_q[j], q[j]);
+      log.set(c_tau[j], tau[j]);
+    }
+    log.set(c_dls, cs.dls_active ? 1 : 0);
+    log.set(c_sat, saturated);
+    if (replay && replay->due(t)) {
+      kinematics::forwardKinematics(arm_world, replay_ws, q);
+      replay->beginFrame(t);
+      replay->setRobotPoses(arm_world, replay_ws);
+      replay->setPose(payload_replay, T_world_payload);
+      Eigen::Isometry3d T_task = Eigen::Isometry3d::Identity();
+      T_task.linear() = R_wt;
+      T_task.translation() = base_now;
+      replay->setTaskFrame(T_task);
+      if (contact.points > 0) replay->setContact(contact.cop_world, contact.force_world);
+    }
+    const Clock::time_point t5 = Clock::now();
+    controller_us += microseconds(t1 - t0);
+    bullet_us += microseconds(t3 - t2);
+    sensing_us += microseconds(t4 - t3) + microseconds(t2 - t1);
+    logging_us += microseconds(t5 - t4);
+  }
+  const Clock::time_point loop_end = Clock::now();
+  result.steps = step;
+  result.sim_time = step * dt;
+  phases.close(result.sim_time);
+  result.phases = phases.timeline();
+  result.completed =
+      !result.diverged && (phases.finished() || result.contact_lost || step >= max_steps);
+  result.dls_steps = controller.dlsSteps();
+  result.wall_time = std::chrono::duration<double>(loop_end - loop_start).count();
+  result.real_time_factor = result.wall_time > 0 ? result.sim_time / result.wall_time : 0;
+  if (step > 0) {
+    result.controller_step_us = controller_us / step;
+    result.bullet_step_us = bullet_us / step;
+    result.sensing_us = sensing_us / step;
+    result.logging_us = logging_us / step;
+  }
+  return result;
+}
+
+}  // namespace taskframe::sim

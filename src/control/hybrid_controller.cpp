@@ -1,0 +1,316 @@
+#include "taskframe/control/hybrid_controller.hpp"
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "taskframe/dynamics/crba.hpp"
+#include "taskframe/dynamics/dynamics.hpp"
+#include "taskframe/kinematics/forward_kinematics.hpp"
+#include "taskframe/kinematics/jacobian.hpp"
+
+namespace taskframe::control {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+/// Below this smallest singular value of J_o the joint acceleration comes from damped least
+/// squares with a damping that grows as σ_min falls (Nakamura & Hanafusa 1986; Chiaverini 1997).
+constexpr double kDlsThreshold = 0.02;
+/// Window (m) of arc length searched around the previous step's s for the closest path point.
+constexpr double kPathWindow = 0.05;
+
+Eigen::Matrix3d expSo3(const Eigen::Vector3d& w) {
+  const double angle = w.norm();
+  if (angle < 1e-15) return Eigen::Matrix3d::Identity();
+  return Eigen::AngleAxisd(angle, w / angle).toRotationMatrix();
+}
+
+}  // namespace
+
+HybridController::HybridController(const model::RobotModel& robot,
+                                   const Eigen::Isometry3d& T_world_base,
+                                   const GrippedPayload& payload,
+                                   const task::ControllerSettings& gains,
+                                   const task::TaskFrameSpec& task_frame, const task::Path* path,
+                                   double dt)
+    : model_(model::placedAt(model::withPayload(robot, payload.inertial, payload.T_tool_payload),
+                             T_world_base)),
+      ws_(model_),
+      payload_(payload),
+      gains_(gains),
+      task_frame_(task_frame),
+      path_(path),
+      dt_(dt),
+      last_(model_.dof() - 1) {
+  if (model_.dof() != 6) {
+    throw std::invalid_argument("the hybrid controller needs a 6-joint arm (this one has " +
+                                std::to_string(model_.dof()) + ")");
+  }
+  const Eigen::Vector3d p_tool_o = payload.T_tool_payload * payload.p_payload_base;
+  p_link_o_ = model::toolPointInLastLink(model_, p_tool_o);
+  p_joint_o_ = model_.T_last_tool * p_tool_o;
+  T_joint_tool_ = model_.T_last_tool;
+  T_joint_payload_ = model_.T_last_tool * payload.T_tool_payload;
+  // First-order low-pass, backward Euler: y += α (x − y), α = dt / (dt + 1/(2π f_c)).
+  filter_alpha_ = dt / (dt + 1.0 / (2.0 * kPi * gains.force_filter_hz));
+  J_.setZero();
+  M_.setIdentity();
+  n_.setZero();
+  jdot_qdot_.setZero();
+  twist_world_.setZero();
+  qdd_.setZero();
+  qdd_prev_.setZero();
+  tau_.setZero();
+  accel_world_.setZero();
+  lambda0_.setOnes();
+  p_desired_.setZero();
+  R_desired_.setIdentity();
+  qd_prev_.setZero();
+}
+
+void HybridController::kinematics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+  J_ = kinematics::pointJacobian(model_, ws_, q, last_, p_link_o_);
+  const Eigen::Isometry3d& T_world_last = ws_.T_world_body[last_];
+  state_.T_world_payload = T_world_last * T_joint_payload_;
+  state_.T_world_tool = T_world_last * T_joint_tool_;
+  const Eigen::Vector3d p_world_o = T_world_last * p_joint_o_;
+  twist_world_.noalias() = J_ * qd;
+  jdot_qdot_ = kinematics::pointJdotQdot(model_, ws_, q, qd, last_, p_link_o_);
+  M_ = dynamics::crba(model_, ws_, q);
+  if (gains_.law == task::ControllerSettings::Law::kDecoupled) {
+    n_ = dynamics::nonlinearEffects(model_, ws_, q, qd);
+  } else {
+    n_ = dynamics::gravity(model_, ws_, q);
+  }
+  if (path_) {
+    const Eigen::Vector2d p_plane = p_world_o.head<2>();
+    state_.path_point = path_->closestPoint(p_plane, s_hint_, kPathWindow);
+    s_hint_ = state_.path_point.s;
+    state_.T_world_task.linear() = task_frame_.rotationAt(state_.path_point);
+  } else {
+    state_.T_world_task.linear() = task_frame_.R_world_task;
+  }
+  state_.T_world_task.translation() = p_world_o;
+  state_.path_error = std::abs(state_.path_point.lateral);
+}
+
+Vector6d HybridController::contactWrenchWorld(const Vector6d& sensor_tool,
+                                              const Vector6d& accel_world_o) const {
+  // Newton–Euler on the payload (Siciliano et al., Robotics, eqs. 7.103–7.104), world axes.
+  const Eigen::Matrix3d& R_world_tool = state_.T_world_tool.linear();
+  const Eigen::Vector3d p_t = state_.T_world_tool.translation();
+  const Eigen::Vector3d p_o = state_.T_world_task.translation();
+  const Eigen::Vector3d p_c = state_.T_world_payload * payload_.inertial.com;
+  const Eigen::Matrix3d& R_wp = state_.T_world_payload.linear();
+  const Eigen::Matrix3d I_c = R_wp * payload_.inertial.inertia * R_wp.transpose();
+  const double m = payload_.inertial.mass;
+  const Eigen::Vector3d w = twist_world_.tail<3>();
+  const Eigen::Vector3d w_dot = accel_world_o.tail<3>();
+  const Eigen::Vector3d r_oc = p_c - p_o;
+  const Eigen::Vector3d a_c = accel_world_o.head<3>() + w_dot.cross(r_oc) + w.cross(w.cross(r_oc));
+  // The flange's wrench on the payload is minus the sensor's (payload on flange).
+  const Eigen::Vector3d f_fp = -(R_world_tool * sensor_tool.head<3>());
+  const Eigen::Vector3d m_fp_t = -(R_world_tool * sensor_tool.tail<3>());
+  const Eigen::Vector3d m_fp_c = m_fp_t + (p_t - p_c).cross(f_fp);
+  // Environment on payload: m a_c = f_fp + m g + f_ep; I ω̇ + ω × I ω = m_fp,c + m_ep,c.
+  const Eigen::Vector3d f_ep = m * a_c - f_fp - m * model_.gravity;
+  const Eigen::Vector3d m_ep_c = I_c * w_dot + w.cross(I_c * w) - m_fp_c;
+  Vector6d out;
+  out.head<3>() = -f_ep;
+  out.tail<3>() = -(m_ep_c + r_oc.cross(f_ep));
+  return out;
+}
+
+Vector6d HybridController::freeSensorReading(const Vector6d& accel_world_o) const {
+  const Eigen::Matrix3d& R_world_tool = state_.T_world_tool.linear();
+  const Eigen::Vector3d p_t = state_.T_world_tool.translation();
+  const Eigen::Vector3d p_o = state_.T_world_task.translation();
+  const Eigen::Vector3d p_c = state_.T_world_payload * payload_.inertial.com;
+  const Eigen::Matrix3d& R_wp = state_.T_world_payload.linear();
+  const Eigen::Matrix3d I_c = R_wp * payload_.inertial.inertia * R_wp.transpose();
+  const double m = payload_.inertial.mass;
+  const Eigen::Vector3d w = twist_world_.tail<3>();
+  const Eigen::Vector3d w_dot = accel_world_o.tail<3>();
+  const Eigen::Vector3d r_oc = p_c - p_o;
+  const Eigen::Vector3d a_c = accel_world_o.head<3>() + w_dot.cross(r_oc) + w.cross(w.cross(r_oc));
+  const Eigen::Vector3d f_fp = m * a_c - m * model_.gravity;
+  const Eigen::Vector3d m_fp_c = I_c * w_dot + w.cross(I_c * w);
+  const Eigen::Vector3d m_fp_t = m_fp_c + (p_c - p_t).cross(f_fp);
+  Vector6d out;
+  out.head<3>() = -(R_world_tool.transpose() * f_fp);
+  out.tail<3>() = -(R_world_tool.transpose() * m_fp_t);
+  return out;
+}
+
+void HybridController::reset(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                             const Vector6d& sensor) {
+  // A first pass, then the global closest point (no hint yet).
+  kinematics(q, qd);
+  if (path_) {
+    state_.path_point = path_->closestPoint(state_.T_world_task.translation().head<2>());
+    s_hint_ = state_.path_point.s;
+    state_.T_world_task.linear() = task_frame_.rotationAt(state_.path_point);
+  }
+  qd_prev_ = qd;
+  qdd_prev_.setZero();
+  restartTargets();
+  filter_primed_ = false;
+  wrench_filtered_.setZero();
+  dls_steps_ = 0;
+  // Raibert–Craig's Cartesian gains act through the task inertia at the start,
+  // Λ = (J M⁻¹ Jᵀ)⁻¹ (Khatib 1987, eq. 11), diagonal in T.
+  const Matrix6d J_Minv_Jt = J_ * M_.inverse() * J_.transpose();
+  const Matrix6d lambda_world = J_Minv_Jt.inverse();
+  const Matrix6d A = spatial::rotate6(state_.T_world_task.linear());
+  lambda0_ = (A.transpose() * lambda_world * A).diagonal();
+  (void)sensor;
+}
+
+void HybridController::restartTargets() {
+  p_desired_ = state_.T_world_task.translation();
+  R_desired_ = state_.T_world_payload.linear();
+  integral_.setZero();
+}
+
+void HybridController::beginTare() {
+  taring_ = true;
+  bias_sum_.setZero();
+  bias_count_ = 0;
+}
+
+void HybridController::endTare() {
+  taring_ = false;
+  if (bias_count_ > 0) bias_sensor_ = bias_sum_ / static_cast<double>(bias_count_);
+  filter_primed_ = false;
+}
+
+const Vector6d& HybridController::step(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                       const Vector6d& sensor, const AxisCommand& command) {
+  kinematics(q, qd);
+  const Eigen::Matrix3d R_wt = state_.T_world_task.linear();
+  const Matrix6d A = spatial::rotate6(R_wt);
+  state_.twist_task.noalias() = A.transpose() * twist_world_;
+  const Vector6d& V = state_.twist_task;
+
+  // The payload's acceleration over the last step, from q̇ (what the sensor saw).
+  for (int i = 0; i < 6; ++i) qdd_prev_[i] = (qd[i] - qd_prev_[i]) / dt_;
+  qd_prev_ = qd;
+  accel_world_.noalias() = J_ * qdd_prev_;
+  accel_world_ += jdot_qdot_;
+
+  // Contact wrench estimate: tared, payload-compensated, low-pass filtered (in W, then to T).
+  if (taring_) {
+    bias_sum_ += sensor - freeSensorReading(accel_world_);
+    ++bias_count_;
+  }
+  const Vector6d wrench_world = contactWrenchWorld(sensor - bias_sensor_, accel_world_);
+  if (!filter_primed_) {
+    wrench_filtered_ = wrench_world;
+    filter_primed_ = true;
+  } else {
+    wrench_filtered_ += filter_alpha_ * (wrench_world - wrench_filtered_);
+  }
+  state_.wrench_task_raw.noalias() = A.transpose() * wrench_world;
+  state_.wrench_task.noalias() = A.transpose() * wrench_filtered_;
+
+  // Motion errors e_T (CONTROL.md step 1).
+  const Eigen::Vector3d p_o = state_.T_world_task.translation();
+  Eigen::Vector3d d_lin = R_wt.transpose() * (p_desired_ - p_o);
+  const Eigen::Matrix3d& R = state_.T_world_payload.linear();
+  Eigen::Vector3d e_rot_world = Eigen::Vector3d::Zero();
+  // Orientation error ½ Σ r_i × r_d,i (Siciliano et al., Robotics, eq. 3.88; Luh et al. 1980).
+  for (int i = 0; i < 3; ++i) e_rot_world += 0.5 * R.col(i).cross(R_desired_.col(i));
+  Vector6d& e = state_.error_task;
+  e.head<3>() = d_lin;
+  e.tail<3>() = R_wt.transpose() * e_rot_world;
+  if (command.follow_path && path_) {
+    e[0] = command.s_ref - state_.path_point.s;
+    e[1] = -state_.path_point.lateral;
+    d_lin[0] = 0;
+    d_lin[1] = 0;
+  }
+  for (int i = 0; i < 6; ++i) {
+    if (command.force[i]) {
+      e[i] = 0;
+      if (i < 3) d_lin[i] = 0;
+    }
+  }
+  // Next desired pose: motion axes integrate their reference, force axes follow the measurement.
+  Eigen::Vector3d v_desired_task, w_desired_task;
+  for (int i = 0; i < 3; ++i) {
+    v_desired_task[i] = command.force[i] ? V[i] : command.twist_ref[i];
+    w_desired_task[i] = command.force[3 + i] ? V[3 + i] : command.twist_ref[3 + i];
+  }
+  p_desired_ = p_o + R_wt * d_lin + R_wt * v_desired_task * dt_;
+  R_desired_ = expSo3(R_wt * w_desired_task * dt_) * R_desired_;
+
+  // Force axes: F* = F_d + K_P (F_d − F̂) + K_I ∫ (F_d − F̂) dt, clamped integral (CONTROL.md 3).
+  Vector6d& F_star = state_.wrench_command;
+  for (int i = 0; i < 6; ++i) {
+    if (!command.force[i]) {
+      F_star[i] = 0;
+      integral_[i] = 0;
+      continue;
+    }
+    const double err = command.wrench_ref[i] - state_.wrench_task[i];
+    integral_[i] =
+        std::clamp(integral_[i] + err * dt_, -gains_.force_windup[i], gains_.force_windup[i]);
+    F_star[i] =
+        command.wrench_ref[i] + gains_.force_kp[i] * err + gains_.force_ki[i] * integral_[i];
+  }
+
+  Vector6d a_task;
+  for (int i = 0; i < 6; ++i) {
+    a_task[i] = command.force[i]
+                    ? 0.0
+                    : command.accel_ref[i] + gains_.motion_kd[i] * (command.twist_ref[i] - V[i]) +
+                          gains_.motion_kp[i] * e[i];
+  }
+
+  if (gains_.law == task::ControllerSettings::Law::kDecoupled) {
+    // q̈* = J_o⁻¹ (A a_T + Ȧ V_T − J̇_o q̇), Ȧ = A blockdiag([ω_T]×, [ω_T]×) (CONTROL.md 2).
+    Eigen::Vector3d w_frame = Eigen::Vector3d::Zero();
+    if (task_frame_.moves_with_path && path_) {
+      const double k = state_.path_point.curvature;
+      const double s_dot = V[0] / std::max(1e-3, 1.0 - k * state_.path_point.lateral);
+      w_frame.z() = k * s_dot;
+    }
+    Vector6d a_dot_v;
+    a_dot_v.head<3>() = R_wt * w_frame.cross(V.head<3>());
+    a_dot_v.tail<3>() = R_wt * w_frame.cross(V.tail<3>());
+    Vector6d b = A * a_task + a_dot_v - jdot_qdot_;
+    const Eigen::JacobiSVD<Matrix6d> svd(J_);
+    state_.sigma_min = svd.singularValues()[5];
+    state_.dls_active = state_.sigma_min < kDlsThreshold;
+    if (state_.dls_active) {
+      // Damped least squares, λ² = λ_max² (1 − (σ/ε)²) inside the region (Chiaverini 1997).
+      const double ratio = state_.sigma_min / kDlsThreshold;
+      const double lambda2 = gains_.dls_damping * gains_.dls_damping * (1.0 - ratio * ratio);
+      Matrix6d JJt = J_ * J_.transpose();
+      JJt.diagonal().array() += lambda2;
+      llt_.compute(JJt);
+      const Vector6d y = llt_.solve(b);
+      qdd_.noalias() = J_.transpose() * y;
+      ++dls_steps_;
+    } else {
+      lu_.compute(J_);
+      qdd_ = lu_.solve(b);
+    }
+    // τ = M q̈* + n + J_oᵀ A F* (CONTROL.md 4).
+    tau_.noalias() = M_ * qdd_;
+    tau_ += n_;
+    tau_.noalias() += J_.transpose() * (A * F_star);
+  } else {
+    // Raibert–Craig: τ = J_oᵀ A (S_v Λ₀ (K_p e + K_d (V_d − V)) + S_f F*) + g(q).
+    Vector6d w_task;
+    for (int i = 0; i < 6; ++i) w_task[i] = command.force[i] ? F_star[i] : lambda0_[i] * a_task[i];
+    tau_.noalias() = J_.transpose() * (A * w_task);
+    tau_ += n_;
+    state_.dls_active = false;
+  }
+  state_.finite = tau_.allFinite() && state_.wrench_task.allFinite();
+  return tau_;
+}
+
+}  // namespace taskframe::control
