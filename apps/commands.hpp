@@ -22,6 +22,7 @@ struct RunOptions {
   std::filesystem::path out_dir;  ///< empty: out/<name>/
   bool json = false;              ///< print the summary on stdout, nothing else
   bool quiet = false;
+  bool no_report = false;         ///< skip DIR/report.html (report.hpp)
 };
 
 /// Where a run writes: the --out folder, or out/<name>/; created.

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "report.hpp"
 #include "taskframe/yaml/spec_error.hpp"
 
 int main(int argc, char** argv) {
@@ -21,6 +22,12 @@ int main(int argc, char** argv) {
   run->add_option("--out", out_dir, "output folder (default out/<name>/)");
   run->add_flag("--json", run_options.json, "print the summary as JSON on stdout, nothing else");
   run->add_flag("--quiet", run_options.quiet, "print nothing but errors");
+  run->add_flag("--no-report", run_options.no_report, "do not write DIR/report.html");
+
+  std::string report_dir;
+  auto* report = app.add_subcommand("report", "rebuild DIR/report.html from a run folder");
+  report->add_option("DIR", report_dir, "run folder (holds log.csv, summary.json, replay.json)")
+      ->required();
 
   std::string q, qd;
   bool json = false;
@@ -45,6 +52,7 @@ int main(int argc, char** argv) {
       return runCommand(run_options);
     }
     if (*dynamics) return dynamicsCommand(file, q, qd, json);
+    if (*report) return reportCommand(report_dir);
   } catch (const taskframe::yaml::SpecError& e) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;

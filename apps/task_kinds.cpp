@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "report.hpp"
 #include "taskframe/model/robot_reader.hpp"
 
 namespace taskframe::app {
@@ -39,7 +40,7 @@ const TaskKind& findKind(const yaml::Reader& reader) {
 
 int runCommand(const RunOptions& options) {
   const yaml::Reader reader = yaml::Reader::load(options.file);
-  return findKind(reader).run(reader, options);
+  return runWithReport(reader, options, findKind(reader).run);
 }
 
 int checkCommand(const std::filesystem::path& file) {

@@ -25,3 +25,16 @@ foreach(dir ${test_dirs})
     endif()
   endif()
 endforeach()
+
+# The run report in a real browser (tests/report/browser_test.mjs): needs the report page's
+# node_modules (cmake/report_template.cmake: Node.js and npm) and Debian's chromium.
+find_program(TASKFRAME_CHROMIUM chromium)
+if(TARGET test_report AND TASKFRAME_REPORT_NODE_MODULES AND TASKFRAME_CHROMIUM)
+  add_test(NAME "report: browser"
+    COMMAND ${TASKFRAME_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/report/browser_test.mjs
+            --test-program $<TARGET_FILE:test_report> --node-modules ${TASKFRAME_REPORT_NODE_MODULES}
+            --chromium ${TASKFRAME_CHROMIUM} --out ${CMAKE_BINARY_DIR}/report-test)
+  set_tests_properties("report: browser" PROPERTIES TIMEOUT 120)
+elseif(TARGET test_report)
+  message(WARNING "taskframe: no node/npm or chromium: the report's browser test is skipped")
+endif()

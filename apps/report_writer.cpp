@@ -1,0 +1,202 @@
+// Writes DIR/report.html: the template of report/ with the run's files inlined as data blocks
+// (docs/report.md, "What the page holds").
+#include <chrono>
+#include <ctime>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "json.hpp"
+#include "report.hpp"
+#include "taskframe/yaml/spec_error.hpp"
+
+namespace taskframe::app {
+namespace {
+
+constexpr std::string_view kPlaceholder = "<!--TASKFRAME_DATA-->";
+/// About 4000 rows per log keep the page small (a few MB for a 60-column 1 kHz log) while
+/// plots of a few seconds stay smooth at any zoom the eye resolves.
+constexpr std::size_t kMaxLogRows = 4000;
+
+std::optional<std::string> readFile(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// `</` would end the <script> block early; `<\/` means the same in JSON strings and is undone
+/// by the page for the CSV.
+std::string escapeForScript(std::string_view text) {
+  std::string out;
+  out.reserve(text.size() + 16);
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '<' && i + 1 < text.size() && text[i + 1] == '/') {
+      out += "<\\";
+    } else {
+      out += text[i];
+    }
+  }
+  return out;
+}
+
+std::string escapeHtml(std::string_view text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+std::string block(const char* id, const char* type, std::string_view text) {
+  return std::string("<script id=\"") + id + "\" type=\"" + type + "\">" + escapeForScript(text) +
+         "</script>\n";
+}
+
+std::string utcNow() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M:%S UTC", &tm);
+  return buf;
+}
+
+/// The page without the template (a build without Node.js): the summary as text.
+std::string plainPage(const std::optional<std::string>& summary, const Json& meta) {
+  return "<!doctype html><html><head><meta charset=\"utf-8\"><title>taskframe run report</title>"
+         "</head><body><h1>taskframe run report</h1><p>This taskframe was built without Node.js, "
+         "so the report has no plots or replay (see README, \"The run report\").</p><h2>Summary"
+         "</h2><pre>" +
+         escapeHtml(summary ? *summary : "no summary.json") + "</pre><h2>Run</h2><pre>" +
+         escapeHtml(meta.dump()) + "</pre></body></html>\n";
+}
+
+}  // namespace
+
+std::filesystem::path writeReport(const std::filesystem::path& dir, std::optional<int> exit_code) {
+  if (!std::filesystem::is_directory(dir)) {
+    throw std::runtime_error(dir.string() + ": not a run folder");
+  }
+  const std::optional<std::string> summary = readFile(dir / "summary.json");
+  const std::optional<std::string> log = readFile(dir / "log.csv");
+  const std::optional<std::string> replay = readFile(dir / "replay.json");
+
+  Json meta = Json::object();
+  meta["dir"] =
+      dir.filename().empty() ? dir.parent_path().filename().string() : dir.filename().string();
+  meta["generated"] = utcNow();
+  if (exit_code) meta["exit_code"] = *exit_code;
+  Json missing{Json::Array{}};
+  if (!summary) missing.push("summary.json");
+  if (!log) missing.push("log.csv");
+  if (!replay) missing.push("replay.json");
+  meta["missing"] = missing;
+
+  std::string data;
+  if (log) {
+    const DecimatedLog decimated = decimateLog(*log, kMaxLogRows);
+    meta["log_rows"] = static_cast<double>(decimated.rows);
+    meta["log_rows_kept"] = static_cast<double>(decimated.kept);
+    data += block("tf-log", "text/csv", decimated.csv);
+  }
+  if (summary) data += block("tf-summary", "application/json", *summary);
+  if (replay) data += block("tf-replay", "application/json", *replay);
+  data = block("tf-meta", "application/json", meta.dump(0)) + data;
+
+  const std::string_view page_template = reportTemplate();
+  std::string page;
+  const std::size_t at = page_template.find(kPlaceholder);
+  if (at == std::string_view::npos) {
+    page = plainPage(summary, meta);
+  } else {
+    page.reserve(page_template.size() + data.size());
+    page.append(page_template.substr(0, at));
+    page.append(data);
+    page.append(page_template.substr(at + kPlaceholder.size()));
+  }
+
+  const std::filesystem::path file = dir / "report.html";
+  std::ofstream out(file, std::ios::binary);
+  out << page;
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + file.string());
+  return file;
+}
+
+int reportCommand(const std::filesystem::path& dir) {
+  if (!std::filesystem::is_directory(dir)) {
+    std::cerr << dir.string() << ": error: not a run folder\n";
+    return kExitBadInput;
+  }
+  std::cout << "report: " << writeReport(dir).string() << "\n";
+  return kExitOk;
+}
+
+namespace {
+
+/// The folder the runner writes to: --out, or out/<name>/ (outputDir's rule).
+std::filesystem::path runDir(const yaml::Reader& reader, const RunOptions& options) {
+  if (!options.out_dir.empty()) return options.out_dir;
+  const YAML::Node name = reader.root().IsMap() ? reader.root()["name"] : YAML::Node();
+  if (!name || !name.IsScalar()) return {};
+  return std::filesystem::path("out") / name.as<std::string>();
+}
+
+/// True when the run wrote one of the report's inputs at or after `start` (so a stale folder
+/// of an earlier run is never reported as this run).
+bool wroteFiles(const std::filesystem::path& dir, std::filesystem::file_time_type start) {
+  for (const char* name : {"summary.json", "log.csv", "replay.json"}) {
+    std::error_code error;
+    const auto time = std::filesystem::last_write_time(dir / name, error);
+    if (!error && time >= start) return true;
+  }
+  return false;
+}
+
+void reportAfterRun(const std::filesystem::path& dir, std::filesystem::file_time_type start,
+                    int exit_code, const RunOptions& options) {
+  if (options.no_report || dir.empty() || !wroteFiles(dir, start)) return;
+  try {
+    const std::filesystem::path file = writeReport(dir, exit_code);
+    if (!options.json && !options.quiet) std::cout << "report: " << file.string() << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "taskframe: warning: no report: " << e.what() << "\n";
+  }
+}
+
+}  // namespace
+
+int runWithReport(const yaml::Reader& reader, const RunOptions& options, Runner run) {
+  const std::filesystem::path dir = runDir(reader, options);
+  // File times have a coarse resolution on some file systems: allow a second.
+  const auto start = std::filesystem::file_time_type::clock::now() - std::chrono::seconds(1);
+  int exit_code = kExitOk;
+  try {
+    exit_code = run(reader, options);
+  } catch (const yaml::SpecError&) {
+    throw;  // bad input: nothing ran
+  } catch (...) {
+    reportAfterRun(dir, start, kExitRunFailed, options);
+    throw;
+  }
+  if (exit_code != kExitBadInput) reportAfterRun(dir, start, exit_code, options);
+  return exit_code;
+}
+
+}  // namespace taskframe::app
