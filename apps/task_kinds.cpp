@@ -10,6 +10,9 @@ namespace taskframe::app {
 
 int runKinematic(const yaml::Reader& reader, const RunOptions& options);  // run_kinematic.cpp
 int checkKinematic(const yaml::Reader& reader);
+int runRegulation(const yaml::Reader& reader, const RunOptions& options);  // run_regulation.cpp
+int checkRegulation(const yaml::Reader& reader);
+
 namespace {
 
 struct TaskKind {
@@ -21,6 +24,7 @@ struct TaskKind {
 // One line per task kind.
 constexpr TaskKind kTaskKinds[] = {
     {"kinematic", runKinematic, checkKinematic},
+    {"regulation", runRegulation, checkRegulation},
     {nullptr, nullptr, nullptr},
 };
 
