@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <fstream>
 #include <iomanip>
 #include <limits>
@@ -24,7 +25,7 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kPi = 3.14159265358979323846;
 /// After a contact loss the run goes on this long (s) to show the safe hold.
-constexpr double kHoldShowTime = 0.3;
+constexpr double kHoldShowTime = 0.5;
 /// Samples of the moving average of the ground-truth normal force (10 ms at 1 kHz; issue 4).
 constexpr double kForceAverageWindow = 0.010;
 
@@ -141,6 +142,7 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   // The plant.
   WorldOptions world_options;
   world_options.dt = dt;
+  world_options.solver_iterations = options.solver_iterations;
   World world(arm_world.gravity, world_options);
   RobotBody robot(world, arm_world);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(task.robot.dof());
@@ -241,6 +243,7 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   controller.reset(q, qd, sensor.read(exact));
 
   const Clock::time_point loop_start = Clock::now();
+  const std::clock_t cpu_start = std::clock();
   long step = 0;
   for (; step < max_steps; ++step) {
     const double t = step * dt;
@@ -248,6 +251,11 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
     robot.jointPositions(q);
     robot.jointVelocities(qd);
     const Eigen::Matrix<double, 6, 1>& reading = sensor.read(scene.weldWrenchTool());
+    if (options.stop_time >= 0 && t >= options.stop_time - 0.5 * dt) break;
+    const HybridDisturbances& d = options.disturbances;
+    if (d.step_axis >= 0 && t >= d.step_time - 0.5 * dt) {
+      phases.setReferenceOffset(d.step_axis, d.step_delta);
+    }
     const control::AxisCommand& command = phases.update(t, controller);
     if (phases.finished()) break;
     if (phases.holding()) {
@@ -280,7 +288,6 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
     const Clock::time_point t1 = Clock::now();
     robot.applyTorques(tau);
     // Disturbances.
-    const HybridDisturbances& d = options.disturbances;
     if (d.plane_drop_time >= 0 && result.plane_dropped_at < 0 &&
         t >= d.plane_drop_time - 0.5 * dt) {
       scene.setPlaneHeight(plane_z - d.plane_drop_depth);
@@ -365,6 +372,8 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
     logging_us += microseconds(t5 - t4);
   }
   const Clock::time_point loop_end = Clock::now();
+  result.cpu_time = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+  result.real_time_factor_cpu = result.cpu_time > 0 ? step * dt / result.cpu_time : 0;
   result.steps = step;
   result.sim_time = step * dt;
   phases.close(result.sim_time);

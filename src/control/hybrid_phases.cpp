@@ -118,7 +118,7 @@ const AxisCommand& HybridPhases::update(double t, HybridController& controller) 
   command_.follow_path = phase.follows_path && task_.path.has_value();
   for (int i = 0; i < 6; ++i) {
     const task::ArtificialConstraint& a = phase.artificial[i];
-    const double value = a.reference.value(tp, path_speed);
+    const double value = a.reference.value(tp, path_speed) + (phase.in_contact ? offset_[i] : 0.0);
     const double rate = a.reference.rate(tp, path_accel);
     const bool force = a.quantity == task::Quantity::kWrench;
     command_.force[i] = force;

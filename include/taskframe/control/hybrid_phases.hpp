@@ -52,6 +52,9 @@ class HybridPhases {
   const std::vector<PhaseRecord>& timeline() const { return timeline_; }
   /// Seconds since the current phase started.
   double phaseTime(double t) const { return t - phase_start_; }
+  /// Adds `delta` to the reference of `axis` (0..5, x y z rx ry rz of T) in every phase in
+  /// contact from now on (the decoupling tests' reference steps).
+  void setReferenceOffset(int axis, double delta) { offset_[axis] = delta; }
   /// Ends the timeline at time t (call once when the run stops).
   void close(double t);
 
@@ -73,6 +76,7 @@ class HybridPhases {
   Vector6d twist_start_ = Vector6d::Zero();
   Vector6d wrench_start_ = Vector6d::Zero();
   Vector6d ref0_ = Vector6d::Zero();
+  Vector6d offset_ = Vector6d::Zero();
   AxisCommand command_;
   std::vector<PhaseRecord> timeline_;
   std::string hold_name_ = "hold", done_name_ = "done";

@@ -24,6 +24,10 @@ struct HybridDisturbances {
   double push_start = -1;                                     ///< < 0: none
   double push_duration = 0;                                   ///< s
   Eigen::Vector3d push_force_task = Eigen::Vector3d::Zero();  ///< N, task axes at push time
+  /// A step of `step_delta` on the reference of axis `step_axis` (0..5; < 0: none) at step_time.
+  int step_axis = -1;
+  double step_time = 0;
+  double step_delta = 0;
 };
 
 struct HybridRunOptions {
@@ -33,7 +37,10 @@ struct HybridRunOptions {
   /// Height (m) of the base face above the plane at the start (the approach closes it).
   double start_clearance = 0.01;
   int ring_spheres = 8;
+  int solver_iterations = 10;  ///< Bullet's multibody PGS iterations per step
   double sphere_radius = 0.002;
+  /// Stop the run at this simulated time (s; < 0: the task's own end).
+  double stop_time = -1;
   /// Joint seed for the start pose (empty: a tool-down seed for six-joint arms).
   Eigen::VectorXd q_seed;
 };
@@ -77,12 +84,14 @@ struct HybridRunResult {
   std::vector<long> saturated_per_joint;
   long steps = 0;
   double sim_time = 0;
-  double wall_time = 0;           ///< s of the stepping loop
-  double real_time_factor = 0;    ///< sim_time / wall_time
-  double controller_step_us = 0;  ///< mean
-  double bullet_step_us = 0;      ///< mean World::step
-  double sensing_us = 0;          ///< mean ground truth + sensor
-  double logging_us = 0;          ///< mean
+  double wall_time = 0;             ///< s of the stepping loop
+  double real_time_factor = 0;      ///< sim_time / wall_time
+  double cpu_time = 0;              ///< s of process CPU time in the loop (load-independent)
+  double real_time_factor_cpu = 0;  ///< sim_time / cpu_time
+  double controller_step_us = 0;    ///< mean
+  double bullet_step_us = 0;        ///< mean World::step
+  double sensing_us = 0;            ///< mean ground truth + sensor
+  double logging_us = 0;            ///< mean
   Eigen::VectorXd q_start;
   HybridLog log;
   int phase_column = -1;

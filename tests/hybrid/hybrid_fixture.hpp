@@ -1,0 +1,72 @@
+#pragma once
+// Shared set-up of the hybrid tests: the README's task (tasks/cylinder_slide.yaml) read through
+// the real reader, made short for CI (tare 0.2 s, 2 mm start clearance, a short path), and run.
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "taskframe/sim/hybrid_evaluation.hpp"
+#include "taskframe/sim/hybrid_run.hpp"
+#include "taskframe/task/hybrid_task.hpp"
+
+namespace hybrid_test {
+
+inline std::string taskFile() {
+  return std::string(TASKFRAME_SOURCE_DIR) + "/tasks/cylinder_slide.yaml";
+}
+
+inline std::string readText(const std::string& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// The task file with its `path:` points replaced by `points` (YAML flow text).
+inline taskframe::task::HybridTask taskWithPath(const std::string& points) {
+  std::string text = readText(taskFile());
+  const std::string key = "points: [[";
+  const std::size_t a = text.find(key);
+  const std::size_t b = text.find("]]", a);
+  if (a != std::string::npos && !points.empty()) {
+    text = text.substr(0, a) + "points: " + points + text.substr(b + 2);
+  }
+  const auto reader = taskframe::yaml::Reader::fromString(text, taskFile());
+  taskframe::task::HybridTask task = taskframe::task::readHybridTask(reader);
+  // Short tare (the weld settles within a few ms; 0.2 s still averages 200 readings).
+  if (!task.phases.empty() && task.phases[0].until.type == taskframe::task::Condition::Type::kTime)
+    task.phases[0].until.threshold = 0.2;
+  return task;
+}
+
+/// A short path through the first corner: 5 cm straight, the 3 cm blend, 5 cm straight.
+inline const char* kCornerPath = "[[0.45, 0.10], [0.45, 0.15], [0.40, 0.15]]";
+
+inline taskframe::sim::HybridRunOptions shortOptions(double stop_time) {
+  taskframe::sim::HybridRunOptions o;
+  o.start_clearance = 0.002;
+  o.stop_time = stop_time;
+  if (const char* it = std::getenv("TF_ITER")) o.solver_iterations = std::atoi(it);
+  return o;
+}
+
+/// Start of the slide phase (s), or -1.
+inline double slideStart(const taskframe::sim::HybridRunResult& run) {
+  for (const auto& p : run.phases)
+    if (p.name == "slide") return p.start;
+  return -1;
+}
+
+/// max |column| − or |column − reference column| − over (t0, t1].
+inline double maxAbs(const taskframe::sim::HybridLog& log, const std::string& column, double t0,
+                     double t1, const std::string& reference = "") {
+  double rms = 0, max = 0;
+  std::size_t n = 0;
+  taskframe::sim::windowStats(log, log.find(column), reference.empty() ? -1 : log.find(reference),
+                              t0, t1, rms, max, n);
+  return n ? max : NAN;
+}
+
+}  // namespace hybrid_test
