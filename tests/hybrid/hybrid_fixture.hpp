@@ -48,7 +48,6 @@ inline taskframe::sim::HybridRunOptions shortOptions(double stop_time) {
   taskframe::sim::HybridRunOptions o;
   o.start_clearance = 0.002;
   o.stop_time = stop_time;
-  if (const char* it = std::getenv("TF_ITER")) o.solver_iterations = std::atoi(it);
   return o;
 }
 
