@@ -29,7 +29,8 @@ const Eigen::MatrixXd& crba(const model::RobotModel& model, model::Workspace& ws
       const double m_child = ws.composite_mass[i + 1];
       const Eigen::Vector3d c_child = T * ws.composite_com[i + 1];
       const double m_total = m + m_child;
-      const Eigen::Vector3d c_total = m_total > 0 ? Eigen::Vector3d((m * c + m_child * c_child) / m_total) : c;
+      const Eigen::Vector3d c_total =
+          m_total > 0 ? Eigen::Vector3d((m * c + m_child * c_child) / m_total) : c;
       I = I + parallelAxis(m, c - c_total) +
           T.linear() * ws.composite_inertia[i + 1] * T.linear().transpose() +
           parallelAxis(m_child, c_child - c_total);
@@ -66,7 +67,9 @@ const Eigen::MatrixXd& crba(const model::RobotModel& model, model::Workspace& ws
     ws.M = H;
   } else {
     // M_q = Aᵀ M_θ A: the kinetic energy ½ θ̇ᵀ M_θ θ̇ with θ̇ = A q̇.
-    ws.M.noalias() = model.theta_from_q.transpose() * H * model.theta_from_q;
+    // Two products into preallocated matrices: a triple product would allocate a temporary.
+    ws.M_scratch.noalias() = H * model.theta_from_q;
+    ws.M.noalias() = model.theta_from_q.transpose() * ws.M_scratch;
   }
   return ws.M;
 }

@@ -22,6 +22,7 @@ Workspace::Workspace(const RobotModel& model)
       qdd(Eigen::VectorXd::Zero(model.dof())),
       M(Eigen::MatrixXd::Zero(model.dof(), model.dof())),
       M_theta(Eigen::MatrixXd::Zero(model.dof(), model.dof())),
+      M_scratch(Eigen::MatrixXd::Zero(model.dof(), model.dof())),
       jacobian(Eigen::MatrixXd::Zero(6, model.dof())),
       llt(model.dof()) {}
 

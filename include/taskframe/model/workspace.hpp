@@ -34,6 +34,7 @@ struct Workspace {
   Eigen::VectorXd qdd;           ///< result of dynamics::forwardDynamics
   Eigen::MatrixXd M;             ///< result of dynamics::crba, q-coordinates
   Eigen::MatrixXd M_theta;       ///< inertia matrix in θ-coordinates
+  Eigen::MatrixXd M_scratch;     ///< n×n scratch for M_q = Aᵀ M_θ A
   Eigen::MatrixXd jacobian;      ///< 6×n, result of the kinematics::…Jacobian functions
   Eigen::LLT<Eigen::MatrixXd> llt;
 };
