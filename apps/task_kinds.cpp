@@ -10,6 +10,9 @@ namespace taskframe::app {
 
 int runKinematic(const yaml::Reader& reader, const RunOptions& options);  // run_kinematic.cpp
 int checkKinematic(const yaml::Reader& reader);
+
+int runTimeScaling(const yaml::Reader& reader, const RunOptions& options);  // run_time_scaling.cpp
+int checkTimeScaling(const yaml::Reader& reader);
 int runRegulation(const yaml::Reader& reader, const RunOptions& options);  // run_regulation.cpp
 int checkRegulation(const yaml::Reader& reader);
 
@@ -23,6 +26,7 @@ struct TaskKind {
 
 // One line per task kind.
 constexpr TaskKind kTaskKinds[] = {
+    {"time-scaling", runTimeScaling, checkTimeScaling},
     {"kinematic", runKinematic, checkKinematic},
     {"regulation", runRegulation, checkRegulation},
     {nullptr, nullptr, nullptr},
