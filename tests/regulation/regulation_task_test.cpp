@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -34,6 +35,14 @@ std::string errorOf(const std::string& text) {
     return e.what();
   }
   return "no error";
+}
+
+/// A path in a scratch folder outside the source tree (ctest runs in the source folder).
+std::string scratch(const std::string& name) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "taskframe_test_regulation";
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
 }
 
 std::string at(int line, int column, const std::string& message) {
@@ -132,9 +141,9 @@ TEST_CASE("other mistakes in a regulation task", "[regulation]") {
 TEST_CASE("the CLI exits 2 on a bad regulation file", "[regulation]") {
   const std::string bad =
       std::string(TASKFRAME_SOURCE_DIR) + "/tests/regulation/data/positive_pole.yaml";
-  const std::string err = "test_regulation_cli_err.txt";
+  const std::string err = scratch("cli_err.txt");
   const std::string command =
-      std::string(TASKFRAME_BINARY) + " run " + bad + " --out test_regulation_out 2> " + err;
+      std::string(TASKFRAME_BINARY) + " run " + bad + " --out " + scratch("bad_out") + " 2> " + err;
   const int status = std::system(command.c_str());
   CHECK(WEXITSTATUS(status) == 2);
   std::ifstream in(err);
@@ -150,9 +159,9 @@ TEST_CASE("taskframe run tasks/exam_regulation.yaml --json gives the summary con
           "[regulation]") {
   // Expected numbers: Kp, Kd from the exam's Ex. 5a; the thresholds are the issue's.
   const std::string file = std::string(TASKFRAME_SOURCE_DIR) + "/tasks/exam_regulation.yaml";
-  const std::string out = "test_regulation_summary.json";
-  const std::string command = std::string(TASKFRAME_BINARY) + " run " + file +
-                              " --json --out test_regulation_exam > " + out;
+  const std::string out = scratch("summary_stdout.json");
+  const std::string command = std::string(TASKFRAME_BINARY) + " run " + file + " --json --out " +
+                              scratch("exam") + " > " + out;
   const int status = std::system(command.c_str());
   CHECK(WEXITSTATUS(status) == 0);
   const YAML::Node summary = YAML::LoadFile(out);
@@ -172,7 +181,7 @@ TEST_CASE("taskframe run tasks/exam_regulation.yaml --json gives the summary con
   const YAML::Node cart = laws["cartesian_feedback_linearization"];
   CHECK(std::abs(cart["decay_rate"].as<double>() - 4) <= 0.2);
   CHECK(cart["max_deviation"].IsDefined());
-  std::ifstream log("test_regulation_exam/log.csv");
+  std::ifstream log(scratch("exam") + "/log.csv");
   std::string header;
   std::getline(log, header);
   CHECK(header.rfind("t,feedback_linearization.q_1,", 0) == 0);
