@@ -1,5 +1,6 @@
 // Writes DIR/report.html: the template of report/ with the run's files inlined as data blocks
 // (docs/report.md, "What the page holds").
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <fstream>
@@ -19,6 +20,8 @@ constexpr std::string_view kPlaceholder = "<!--TASKFRAME_DATA-->";
 /// About 4000 rows per log keep the page small (a few MB for a 60-column 1 kHz log) while
 /// plots of a few seconds stay smooth at any zoom the eye resolves.
 constexpr std::size_t kMaxLogRows = 4000;
+/// Other CSV files of the run folder shown (each in its own plot section).
+constexpr std::size_t kMaxOtherCsvFiles = 8;
 
 std::optional<std::string> readFile(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -56,6 +59,9 @@ std::string escapeHtml(std::string_view text) {
       case '&':
         out += "&amp;";
         break;
+      case '"':
+        out += "&quot;";
+        break;
       default:
         out += c;
     }
@@ -63,9 +69,25 @@ std::string escapeHtml(std::string_view text) {
   return out;
 }
 
-std::string block(const char* id, const char* type, std::string_view text) {
-  return std::string("<script id=\"") + id + "\" type=\"" + type + "\">" + escapeForScript(text) +
-         "</script>\n";
+std::string block(const std::string& id, const char* type, std::string_view text,
+                  const std::string& attributes = "") {
+  return "<script id=\"" + id + "\" type=\"" + type + "\"" + attributes + ">" +
+         escapeForScript(text) + "</script>\n";
+}
+
+/// The run's CSV files other than log.csv (e.g. a time-optimal profile), sorted by name.
+std::vector<std::filesystem::path> otherCsvFiles(const std::filesystem::path& dir) {
+  std::vector<std::filesystem::path> files;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, error)) {
+    const std::filesystem::path& p = entry.path();
+    if (entry.is_regular_file(error) && p.extension() == ".csv" && p.filename() != "log.csv") {
+      files.push_back(p);
+    }
+  }
+  std::sort(files.begin(), files.end());
+  if (files.size() > kMaxOtherCsvFiles) files.resize(kMaxOtherCsvFiles);
+  return files;
 }
 
 std::string utcNow() {
@@ -114,6 +136,14 @@ std::filesystem::path writeReport(const std::filesystem::path& dir, std::optiona
     meta["log_rows"] = static_cast<double>(decimated.rows);
     meta["log_rows_kept"] = static_cast<double>(decimated.kept);
     data += block("tf-log", "text/csv", decimated.csv);
+  }
+  int csv_index = 0;
+  for (const std::filesystem::path& file : otherCsvFiles(dir)) {
+    const std::optional<std::string> csv = readFile(file);
+    if (!csv) continue;
+    const std::string name = file.filename().string();
+    data += block("tf-csv-" + std::to_string(++csv_index), "text/csv",
+                  decimateLog(*csv, kMaxLogRows).csv, " data-name=\"" + escapeHtml(name) + "\"");
   }
   if (summary) data += block("tf-summary", "application/json", *summary);
   if (replay) data += block("tf-replay", "application/json", *replay);

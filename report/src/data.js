@@ -88,8 +88,17 @@ export function loadRunData() {
       problems.push(`log.csv: ${e.message}`);
     }
   }
+  // The run's other CSV files (e.g. a time-optimal profile), each plotted in its own section.
+  const extra_logs = [];
+  for (const el of document.querySelectorAll('script[type="text/csv"][data-name]')) {
+    try {
+      extra_logs.push({ name: el.dataset.name, log: parseCsv(el.textContent) });
+    } catch (e) {
+      problems.push(`${el.dataset.name}: ${e.message}`);
+    }
+  }
   if (replay && (!replay.frames || !Array.isArray(replay.frames.t) || !Array.isArray(replay.bodies))) {
     problems.push('replay.json: no frames or bodies');
   }
-  return { meta, summary, replay, log, problems };
+  return { meta, summary, replay, log, extra_logs, problems };
 }

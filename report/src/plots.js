@@ -12,7 +12,7 @@ const MIN_SUFFIX = '_min';
 const MAX_SUFFIX = '_max';
 
 /** {section, stem, group, role} of a column name. */
-export function classifyColumn(name) {
+export function classifyColumn(name, bounds = true) {
   let section = '';
   let rest = name;
   const sep = rest.search(/[./:]/);
@@ -25,10 +25,14 @@ export function classifyColumn(name) {
   for (const s of REF_SUFFIXES) {
     if (stem.endsWith(s) && stem.length > s.length) { role = 'ref'; stem = stem.slice(0, -s.length); break; }
   }
-  if (role === 'value' && stem.endsWith(MIN_SUFFIX) && stem.length > 4) { role = 'min'; stem = stem.slice(0, -4); }
-  if (role === 'value' && stem.endsWith(MAX_SUFFIX) && stem.length > 4) { role = 'max'; stem = stem.slice(0, -4); }
+  if (bounds && role === 'value' && stem.endsWith(MIN_SUFFIX) && stem.length > 4) { role = 'min'; stem = stem.slice(0, -4); }
+  if (bounds && role === 'value' && stem.endsWith(MAX_SUFFIX) && stem.length > 4) { role = 'max'; stem = stem.slice(0, -4); }
   // The components of a vector quantity share a plot: q1, q2 → q; tau1_scaled → tau_scaled.
-  const group = stem.split('_').map((tok) => tok.replace(/^([A-Za-z]+)\d+$/, '$1')).join('_');
+  // An index is a word of digits (q_1) or digits ending a word (q1, sigma_A2).
+  const group = stem.split('_')
+    .map((tok) => tok.replace(/^([A-Za-z]+)\d+$/, '$1'))
+    .filter((tok, i) => i === 0 || !/^\d+$/.test(tok))
+    .join('_');
   return { section, stem, group, role };
 }
 
@@ -71,9 +75,14 @@ export function summaryEvents(summary) {
 /** Groups the numeric columns into plots: [{section, title, members: [{name, role, stem}]}]. */
 export function groupColumns(log, time_name) {
   const groups = new Map();
+  const names = new Set(log.columns);
   for (const name of log.columns) {
     if (name === time_name || !(name in log.numeric)) continue;
-    const c = classifyColumn(name);
+    let c = classifyColumn(name);
+    // X_min / X_max are bounds only next to a column X (max_sigma_min alone is a quantity).
+    if ((c.role === 'min' || c.role === 'max') && !names.has(name.slice(0, -4))) {
+      c = classifyColumn(name, false);
+    }
     const key = `${c.section}\u0000${c.group}`;
     if (!groups.has(key)) groups.set(key, { section: c.section, title: c.group, members: [] });
     groups.get(key).members.push({ name, role: c.role, stem: c.stem });
@@ -109,16 +118,45 @@ function makeSeries(group, log) {
   return { series, data, bands };
 }
 
-/** Builds all plots; returns a controller {plots, setTime(t), events}. */
+/** Builds all plots of log.csv and the run's other CSV files; returns a controller. */
 export function renderPlots(container, data) {
   container.replaceChildren();
-  const { log, summary } = data;
   const plots = [];
   const state = { t: null };
-  if (!log || log.rows === 0) {
+  let main = { range: null, phases: [], events: [] };
+  if (!data.log || data.log.rows === 0) {
     container.append(Object.assign(document.createElement('p'), { className: 'note', textContent: 'no log.csv in this run' }));
-    return { plots, setTime() {}, range: null };
+  } else {
+    main = renderLog(container, data.log, data.summary, '', plots);
   }
+  const ranges = main.range ? [main.range] : [];
+  for (const extra of data.extra_logs || []) {
+    if (!extra.log || extra.log.rows === 0) continue;
+    const r = renderLog(container, extra.log, null, extra.name, plots);
+    if (r.range) ranges.push(r.range);
+  }
+  const width = (box) => Math.max(300, (box.clientWidth || 560) - 10);
+  const setTime = (time) => {
+    state.t = time;
+    for (const p of plots) {
+      const left = p.u.valToPos(time, 'x');
+      const visible = Number.isFinite(left) && left >= 0 && left <= p.u.over.clientWidth;
+      p.marker.style.display = visible ? 'block' : 'none';
+      if (visible) p.marker.style.left = `${left}px`;
+      p.marker.dataset.left = String(left);
+      p.u.setCursor({ left: visible ? left : -10, top: visible ? p.u.over.clientHeight / 2 : -10 }, false);
+    }
+  };
+  window.addEventListener('resize', () => {
+    for (const p of plots) p.u.setSize({ width: width(p.box), height: 220 });
+    if (state.t !== null) setTime(state.t);
+  });
+  const range = ranges.length ? { t0: Math.min(...ranges.map((r) => r.t0)), t1: Math.max(...ranges.map((r) => r.t1)) } : null;
+  return { plots, setTime, range, phases: main.phases, events: main.events };
+}
+
+/** The plots of one CSV file (`file`: '' for log.csv, else its name as a section heading). */
+function renderLog(container, log, summary, file, plots) {
   const time_name = 't' in log.numeric ? 't' : log.columns[0];
   let t = log.numeric[time_name];
   let x_label = 't (s)';
@@ -135,16 +173,17 @@ export function renderPlots(container, data) {
   const width = (box) => Math.max(300, (box.clientWidth || 560) - 10);
 
   for (const group of groups) {
-    if (group.section !== last_section && group.section !== '') {
+    const heading = [file, group.section].filter(Boolean).join(': ');
+    if (heading !== last_section && heading !== '') {
       const h = document.createElement('h3');
       h.className = 'plot-section';
-      h.textContent = group.section;
+      h.textContent = heading;
       container.append(h);
     }
-    last_section = group.section;
+    last_section = heading;
     const box = document.createElement('div');
     box.className = 'plot';
-    box.dataset.title = `${group.section ? group.section + '.' : ''}${group.title}`;
+    box.dataset.title = `${file ? file + ': ' : ''}${group.section ? group.section + '.' : ''}${group.title}`;
     const title = document.createElement('div');
     title.className = 'plot-title';
     title.textContent = box.dataset.title;
@@ -210,21 +249,6 @@ export function renderPlots(container, data) {
     plots.push({ u, marker, title: box.dataset.title, series: ys.length, points, box });
   }
 
-  const setTime = (time) => {
-    state.t = time;
-    for (const p of plots) {
-      const left = p.u.valToPos(time, 'x');
-      const visible = Number.isFinite(left) && left >= 0 && left <= p.u.over.clientWidth;
-      p.marker.style.display = visible ? 'block' : 'none';
-      if (visible) p.marker.style.left = `${left}px`;
-      p.marker.dataset.left = String(left);
-      p.u.setCursor({ left: visible ? left : -10, top: visible ? p.u.over.clientHeight / 2 : -10 }, false);
-    }
-  };
-  window.addEventListener('resize', () => {
-    for (const p of plots) p.u.setSize({ width: width(p.box), height: 220 });
-    if (state.t !== null) setTime(state.t);
-  });
   const range = monotone && t.length ? { t0: t[0], t1: t[t.length - 1] } : null;
-  return { plots, setTime, range, phases, events };
+  return { range, phases, events };
 }

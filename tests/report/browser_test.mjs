@@ -128,7 +128,10 @@ try {
     check(!r.replay, 'kinematic: no replay');
     check((await page.textContent('#replay')).includes('no 3D replay'), 'kinematic: the page says there is no replay');
     const plots = await plotInfo(page);
-    check(plots.length === 3 && plots.every((p) => p.points > 0), `kinematic: sigma, e and qd plots with data (${plots.map((p) => p.title)})`);
+    const titles = plots.map((p) => p.title).join(',');
+    check(titles === 'sigma,e,qd,analysis.csv: reachable,analysis.csv: max_sigma_min',
+      `kinematic: log.csv and analysis.csv plotted (${titles})`);
+    check(plots.every((p) => p.points > 0), 'kinematic: every plot has data');
     await page.screenshot({ path: path.join(out, 'report-kinematic.png'), fullPage: true });
     check(errors.length === 0, `kinematic: no console errors${errors.length ? ': ' + errors.join(' | ') : ''}`);
     await page.close();

@@ -1,6 +1,7 @@
 // The run report's C++ side: the replay recorder's geometry and rate, the page writer (data
 // inlined, log decimation, missing files), and `taskframe report` / `run --no-report`.
 // The page itself is tested in a real browser by browser_test.mjs (CTest "report: browser").
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <catch2/catch.hpp>
@@ -20,7 +21,9 @@ using taskframe::sim::ReplayRecorder;
 namespace {
 
 fs::path scratchDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("taskframe-report-test-" + name);
+  // Per process: ctest may run several of these programs at once.
+  const fs::path dir = fs::temp_directory_path() /
+                       ("taskframe-report-test-" + std::to_string(getpid()) + "-" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -39,7 +42,8 @@ struct Cli {
 };
 
 Cli runCli(const std::string& args) {
-  const fs::path out = fs::temp_directory_path() / "taskframe-report-test-cli.txt";
+  const fs::path out = fs::temp_directory_path() /
+                       ("taskframe-report-test-" + std::to_string(getpid()) + "-cli.txt");
   const std::string command =
       std::string("\"") + TASKFRAME_BINARY + "\" " + args + " > \"" + out.string() + "\" 2>&1";
   const int status = std::system(command.c_str());
@@ -226,4 +230,33 @@ TEST_CASE("synthetic runs for the browser test") {
   const YAML::Node replay = YAML::Load(dataBlock(failed, "tf-replay"));
   CHECK(replay["frames"]["t"].size() == 151);
   CHECK(dataBlock(readText(root / "kinematic" / "report.html"), "tf-replay").empty());
+}
+
+TEST_CASE("run writes the report and prints its path; --no-report and --json") {
+  // A real runner (kind: kinematic, the exam's Exercise 2 task): the report comes from
+  // runCommand, whatever the kind.
+  const fs::path task = fs::path(TASKFRAME_SOURCE_DIR) / "tasks/rail_circle.yaml";
+  const fs::path dir = scratchDir("run");
+  const Cli plain = runCli("run \"" + task.string() + "\" --out \"" + dir.string() + "\"");
+  INFO(plain.out);
+  REQUIRE(plain.code == 0);
+  const std::string report_line = "report: " + (dir / "report.html").string() + "\n";
+  CHECK(plain.out.size() >= report_line.size());
+  CHECK(plain.out.substr(plain.out.size() - report_line.size()) == report_line);
+  const std::string page = readText(dir / "report.html");
+  CHECK(YAML::Load(dataBlock(page, "tf-meta"))["exit_code"].as<int>() == 0);
+  CHECK(!dataBlock(page, "tf-log").empty());
+
+  fs::remove(dir / "report.html");
+  const Cli none =
+      runCli("run \"" + task.string() + "\" --out \"" + dir.string() + "\" --no-report --quiet");
+  CHECK(none.code == 0);
+  CHECK(none.out.empty());
+  CHECK(!fs::exists(dir / "report.html"));
+
+  const Cli json = runCli("run \"" + task.string() + "\" --out \"" + dir.string() + "\" --json");
+  CHECK(json.code == 0);
+  CHECK(json.out.find("report:") == std::string::npos);
+  CHECK(YAML::Load(json.out).IsMap());  // stdout is the summary alone
+  CHECK(fs::exists(dir / "report.html"));
 }

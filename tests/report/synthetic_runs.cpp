@@ -108,6 +108,14 @@ void writeKinematicRun(const std::filesystem::path& dir) {
         << std::abs(std::sin(0.5 * (t - t_singular))) << ',' << 1e-6 * std::sin(t) << ','
         << 1e-6 * std::cos(t) << ',' << std::sin(t) << ',' << std::cos(t) << ",0\n";
   }
+  // A second CSV file, as the kinematic runner's analysis.csv: plotted in its own section.
+  std::ofstream analysis(dir / "analysis.csv");
+  analysis << "t,reachable,max_sigma_min\n";
+  for (int k = 0; k <= 60; ++k) {
+    const double t = k * 0.1;
+    analysis << t << ',' << (t < 4 ? 1 : 0) << ',' << std::abs(std::sin(0.5 * (t - t_singular)))
+             << "\n";
+  }
   std::ofstream summary(dir / "summary.json");
   summary << "{\"name\": \"synthetic-kinematic\", \"kind\": \"kinematic\", \"singularities\": "
              "[{\"t\": "

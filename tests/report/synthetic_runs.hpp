@@ -13,7 +13,7 @@ namespace taskframe::test {
 void writeContactRun(const std::filesystem::path& dir, bool fail);
 
 /// A kinematic-style run: singular values and task errors, singular instants in the summary,
-/// no replay.json.
+/// a second CSV file (analysis.csv), no replay.json.
 void writeKinematicRun(const std::filesystem::path& dir);
 
 }  // namespace taskframe::test
