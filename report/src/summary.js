@@ -119,8 +119,9 @@ export function renderSummary(data) {
   const status = overallStatus(summary, meta, expectations);
   const status_el = document.getElementById('status');
   status_el.className = `status ${status === 'ok' ? 'ok' : status === 'fail' ? 'fail' : ''}`;
-  status_el.textContent =
-    status === 'ok' ? 'all expectations met' : status === 'fail' ? 'FAILED' : 'no expectations';
+  const checked = expectations.length > 0 || (summary && typeof summary.ok === 'boolean');
+  status_el.textContent = status === 'fail' ? 'FAILED'
+    : status === 'ok' ? (checked ? 'all expectations met' : 'finished (exit 0), no expectations') : 'no expectations';
   if (typeof meta.exit_code === 'number') status_el.title = `exit code ${meta.exit_code}`;
   document.body.dataset.status = status;
 
