@@ -1,6 +1,6 @@
-#include <catch2/catch.hpp>
-
 #include "taskframe/model/robot_reader.hpp"
+
+#include <catch2/catch.hpp>
 
 TEST_CASE("the exam's robots read", "[model]") {
   const std::string dir = std::string(TASKFRAME_SOURCE_DIR) + "/tasks/robots/";

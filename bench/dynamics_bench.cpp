@@ -1,0 +1,162 @@
+// Our inertia matrix (CRBA), inverse dynamics (RNEA) and tool Jacobian against Orocos KDL's
+// ChainDynParam::JntToMass, ChainIdSolver_RNE::CartToJnt and ChainJntToJacSolver::JntToJac, on the
+// UR5e (tasks/robots/ur5e.yaml), in one run. The KDL chain is built from the same file's DH rows
+// as in tests/dynamics/kdl_oracle_test.cpp. Each iteration uses one of 64 random states so that
+// no result can be hoisted out of the loop. Regenerate the table of docs/dynamics.md with
+//   build/dynamics_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+#include <yaml-cpp/yaml.h>
+
+#include <kdl/chain.hpp>
+#include <kdl/chaindynparam.hpp>
+#include <kdl/chainidsolver_recursive_newton_euler.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
+#include <random>
+#include <vector>
+
+#include "taskframe/dynamics/crba.hpp"
+#include "taskframe/dynamics/rnea.hpp"
+#include "taskframe/kinematics/jacobian.hpp"
+#include "taskframe/model/robot_reader.hpp"
+
+namespace {
+
+using namespace taskframe;
+
+const std::string kUr5e = std::string(TASKFRAME_SOURCE_DIR) + "/tasks/robots/ur5e.yaml";
+
+double value(const YAML::Node& map, const char* key) {
+  return map[key] ? map[key].as<double>() : 0.0;
+}
+
+KDL::Chain kdlChain(KDL::Vector& gravity) {
+  const YAML::Node root = YAML::LoadFile(kUr5e);
+  gravity = KDL::Vector(root["gravity"][0].as<double>(), root["gravity"][1].as<double>(),
+                        root["gravity"][2].as<double>());
+  KDL::Chain chain;
+  for (const auto& row : root["dh"]) {
+    const YAML::Node com = row["com"], I = row["inertia"];
+    chain.addSegment(KDL::Segment(
+        KDL::Joint(KDL::Joint::RotZ),
+        KDL::Frame::DH(value(row, "a"), value(row, "alpha"), value(row, "d"), value(row, "theta")),
+        KDL::RigidBodyInertia(
+            row["mass"].as<double>(),
+            KDL::Vector(com[0].as<double>(), com[1].as<double>(), com[2].as<double>()),
+            KDL::RotationalInertia(value(I, "ixx"), value(I, "iyy"), value(I, "izz"),
+                                   value(I, "ixy"), value(I, "ixz"), value(I, "iyz")))));
+  }
+  return chain;
+}
+
+struct States {
+  std::vector<Eigen::VectorXd> q, qd, qdd;
+  std::vector<KDL::JntArray> q_kdl, qd_kdl, qdd_kdl;
+  explicit States(int n) {
+    std::mt19937 rng(42);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int k = 0; k < 64; ++k) {
+      Eigen::VectorXd a(n), b(n), c(n);
+      for (int i = 0; i < n; ++i) {
+        a[i] = M_PI * u(rng);
+        b[i] = 2 * u(rng);
+        c[i] = 5 * u(rng);
+      }
+      q.push_back(a);
+      qd.push_back(b);
+      qdd.push_back(c);
+      KDL::JntArray ka(n), kb(n), kc(n);
+      ka.data = a;
+      kb.data = b;
+      kc.data = c;
+      q_kdl.push_back(ka);
+      qd_kdl.push_back(kb);
+      qdd_kdl.push_back(kc);
+    }
+  }
+};
+
+const model::RobotModel& robot() {
+  static const model::RobotModel r = model::readRobot(kUr5e);
+  return r;
+}
+const States& states() {
+  static const States s(robot().dof());
+  return s;
+}
+
+void BM_taskframe_crba(benchmark::State& state) {
+  model::Workspace ws(robot());
+  std::size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(dynamics::crba(robot(), ws, states().q[k++ & 63]).data());
+    benchmark::ClobberMemory();
+  }
+}
+void BM_kdl_JntToMass(benchmark::State& state) {
+  KDL::Vector g;
+  const KDL::Chain chain = kdlChain(g);
+  KDL::ChainDynParam solver(chain, g);
+  KDL::JntSpaceInertiaMatrix M(chain.getNrOfJoints());
+  std::size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(solver.JntToMass(states().q_kdl[k++ & 63], M));
+    benchmark::DoNotOptimize(M.data.data());
+    benchmark::ClobberMemory();
+  }
+}
+void BM_taskframe_rnea(benchmark::State& state) {
+  model::Workspace ws(robot());
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const std::size_t i = k++ & 63;
+    benchmark::DoNotOptimize(
+        dynamics::rnea(robot(), ws, states().q[i], states().qd[i], states().qdd[i]).data());
+    benchmark::ClobberMemory();
+  }
+}
+void BM_kdl_CartToJnt(benchmark::State& state) {
+  KDL::Vector g;
+  const KDL::Chain chain = kdlChain(g);
+  KDL::ChainIdSolver_RNE solver(chain, g);
+  KDL::JntArray tau(chain.getNrOfJoints());
+  const KDL::Wrenches wrenches(chain.getNrOfSegments(), KDL::Wrench::Zero());
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const std::size_t i = k++ & 63;
+    benchmark::DoNotOptimize(solver.CartToJnt(states().q_kdl[i], states().qd_kdl[i],
+                                              states().qdd_kdl[i], wrenches, tau));
+    benchmark::DoNotOptimize(tau.data.data());
+    benchmark::ClobberMemory();
+  }
+}
+void BM_taskframe_toolJacobian(benchmark::State& state) {
+  model::Workspace ws(robot());
+  std::size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(kinematics::toolJacobian(robot(), ws, states().q[k++ & 63]).data());
+    benchmark::ClobberMemory();
+  }
+}
+void BM_kdl_JntToJac(benchmark::State& state) {
+  KDL::Vector g;
+  const KDL::Chain chain = kdlChain(g);
+  KDL::ChainJntToJacSolver solver(chain);
+  KDL::Jacobian J(chain.getNrOfJoints());
+  std::size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(solver.JntToJac(states().q_kdl[k++ & 63], J));
+    benchmark::DoNotOptimize(J.data.data());
+    benchmark::ClobberMemory();
+  }
+}
+
+}  // namespace
+
+BENCHMARK(BM_taskframe_crba);
+BENCHMARK(BM_kdl_JntToMass);
+BENCHMARK(BM_taskframe_rnea);
+BENCHMARK(BM_kdl_CartToJnt);
+BENCHMARK(BM_taskframe_toolJacobian);
+BENCHMARK(BM_kdl_JntToJac);
+
+BENCHMARK_MAIN();

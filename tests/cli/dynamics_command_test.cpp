@@ -1,0 +1,120 @@
+// `taskframe dynamics ROBOT --q Q [--qd QD] [--json]` (DESIGN.md, "Command line"), run as a
+// process. Expected numbers come from the library (itself checked against the exam and KDL in
+// tests/dynamics/); here the contract is checked: exit codes, messages, JSON keys and shapes.
+#include <sys/wait.h>
+#include <yaml-cpp/yaml.h>
+
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "taskframe/dynamics/crba.hpp"
+#include "taskframe/dynamics/dynamics.hpp"
+#include "taskframe/model/robot_reader.hpp"
+
+namespace {
+
+struct Result {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// Runs the taskframe binary with `arguments` (already shell-quoted).
+Result runTaskframe(const std::string& arguments) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("taskframe-dynamics-cli-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string command = std::string("'") + TASKFRAME_BINARY + "' " + arguments + " > '" +
+                              (dir / "out").string() + "' 2> '" + (dir / "err").string() + "'";
+  const int status = std::system(command.c_str());
+  Result r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(dir / "out");
+  r.err = slurp(dir / "err");
+  std::filesystem::remove_all(dir);
+  return r;
+}
+
+const std::string kRobots = std::string(TASKFRAME_SOURCE_DIR) + "/tasks/robots/";
+
+}  // namespace
+
+TEST_CASE("dynamics --json prints M, c, g that parse and match the library", "[cli]") {
+  const Result r =
+      runTaskframe("dynamics '" + kRobots + "planar-2r.yaml' --q 0.7854,0 --qd 0.5,-1 --json");
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.err.empty());
+  const YAML::Node json = YAML::Load(r.out);  // JSON is YAML
+  REQUIRE(json["M"].IsSequence());
+  REQUIRE(json["M"].size() == 2);
+  REQUIRE(json["c"].size() == 2);
+  REQUIRE(json["g"].size() == 2);
+
+  const auto robot = taskframe::model::readRobot(kRobots + "planar-2r.yaml");
+  taskframe::model::Workspace ws(robot);
+  const Eigen::Vector2d q(0.7854, 0), qd(0.5, -1);
+  const Eigen::MatrixXd M = taskframe::dynamics::crba(robot, ws, q);
+  const Eigen::VectorXd c = taskframe::dynamics::coriolis(robot, ws, q, qd);
+  const Eigen::VectorXd g = taskframe::dynamics::gravity(robot, ws, q);
+  for (int i = 0; i < 2; ++i) {
+    REQUIRE(json["M"][i].size() == 2);
+    for (int j = 0; j < 2; ++j)
+      CHECK(json["M"][i][j].as<double>() == Approx(M(i, j)).epsilon(1e-12));
+    CHECK(json["c"][i].as<double>() == Approx(c[i]).epsilon(1e-12).margin(1e-12));
+    CHECK(json["g"][i].as<double>() == Approx(g[i]).epsilon(1e-12));
+  }
+  // Exercise 4's g1 at q = (π/4, 0): 34.6836 N·m (0.7854 ≈ π/4 moves it by < 1e-4).
+  CHECK(json["g"][0].as<double>() == Approx(34.6836).margin(1e-3));
+}
+
+TEST_CASE("dynamics prints a readable report by default", "[cli]") {
+  const Result r = runTaskframe("dynamics '" + kRobots + "rail-3r.yaml' --q 1,0,0.5,-1");
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("M(q)") != std::string::npos);
+  CHECK(r.out.find("absolute coordinates") != std::string::npos);
+  CHECK(r.out.find("g(q)") != std::string::npos);
+}
+
+TEST_CASE("dynamics rejects bad input with exit 2 and a clear message", "[cli]") {
+  SECTION("a malformed robot file: FILE:LINE:COL") {
+    const std::string file =
+        std::string(TASKFRAME_SOURCE_DIR) + "/tests/model/data/negative_mass.yaml";
+    const Result r = runTaskframe("dynamics '" + file + "' --q 0");
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.find(file + ":5:11: error: link 'link1' mass must not be negative") !=
+          std::string::npos);
+    CHECK(r.out.empty());
+  }
+  SECTION("the wrong number of --q values") {
+    const Result r = runTaskframe("dynamics '" + kRobots + "ur5e.yaml' --q 0,0,0");
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.find("--q") != std::string::npos);
+    CHECK(r.err.find("expected 6 comma-separated values (one per joint), got 3") !=
+          std::string::npos);
+  }
+  SECTION("a value that is not a number") {
+    const Result r = runTaskframe("dynamics '" + kRobots + "planar-2r.yaml' --q 0,abc");
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.find("'abc' is not a finite number") != std::string::npos);
+  }
+  SECTION("a non-finite --qd value") {
+    const Result r = runTaskframe("dynamics '" + kRobots + "planar-2r.yaml' --q 0,0 --qd 1,inf");
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.find("--qd") != std::string::npos);
+    CHECK(r.err.find("'inf' is not a finite number") != std::string::npos);
+  }
+  SECTION("a missing robot file") {
+    const Result r = runTaskframe("dynamics /nonexistent/robot.yaml --q 0");
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.find("cannot open the file") != std::string::npos);
+  }
+}

@@ -1,0 +1,5 @@
+name: bad
+links:
+  - name: link1
+    joint: {type: revolute, axis: [0, 0, 1]}
+    com: [0.5, 0, 0]

@@ -1,0 +1,6 @@
+name: bad
+links:
+  - name: link1
+    joint: {type: revolute, axis: [0, 0, 1]}
+    mass: 1
+    com: [0.5, 0]
