@@ -30,8 +30,12 @@ constexpr double kHoldShowTime = 0.5;
 constexpr double kForceAverageWindow = 0.010;
 
 using Clock = std::chrono::steady_clock;
-double microseconds(Clock::duration d) {
-  return std::chrono::duration<double, std::micro>(d).count();
+/// This thread's CPU time in µs: the per-part breakdown stays meaningful on a loaded machine
+/// (wall-clock slices would include the time other processes ran).
+double cpuMicroseconds() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e6 + ts.tv_nsec * 1e-3;
 }
 
 }  // namespace
@@ -247,7 +251,7 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   long step = 0;
   for (; step < max_steps; ++step) {
     const double t = step * dt;
-    const Clock::time_point t0 = Clock::now();
+    const double t0 = cpuMicroseconds();
     robot.jointPositions(q);
     robot.jointVelocities(qd);
     const Eigen::Matrix<double, 6, 1>& reading = sensor.read(scene.weldWrenchTool());
@@ -285,7 +289,7 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
       }
     }
     if (saturated) ++result.saturated_steps;
-    const Clock::time_point t1 = Clock::now();
+    const double t1 = cpuMicroseconds();
     robot.applyTorques(tau);
     // Disturbances.
     if (d.plane_drop_time >= 0 && result.plane_dropped_at < 0 &&
@@ -298,9 +302,9 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
       scene.pushPayload(cs.T_world_task.linear() * d.push_force_task);
     }
     const Eigen::Vector3d base_before = scene.baseCenter();
-    const Clock::time_point t2 = Clock::now();
+    const double t2 = cpuMicroseconds();
     world.step();
-    const Clock::time_point t3 = Clock::now();
+    const double t3 = cpuMicroseconds();
 
     // Ground truth in the task frame at the path point nearest to the true base centre.
     const ContactWrench contact = scene.contact(base_before);
@@ -322,7 +326,7 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
     fz_ring[fz_count % average_samples] = wrench_task[2];
     ++fz_count;
     const double fz_avg = fz_sum / std::min(fz_count, average_samples);
-    const Clock::time_point t4 = Clock::now();
+    const double t4 = cpuMicroseconds();
 
     log.beginRow();
     log.set(c_t, t + dt);
@@ -365,11 +369,11 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
       replay->setTaskFrame(T_task);
       if (contact.points > 0) replay->setContact(contact.cop_world, contact.force_world);
     }
-    const Clock::time_point t5 = Clock::now();
-    controller_us += microseconds(t1 - t0);
-    bullet_us += microseconds(t3 - t2);
-    sensing_us += microseconds(t4 - t3) + microseconds(t2 - t1);
-    logging_us += microseconds(t5 - t4);
+    const double t5 = cpuMicroseconds();
+    controller_us += t1 - t0;
+    bullet_us += t3 - t2;
+    sensing_us += (t4 - t3) + (t2 - t1);
+    logging_us += t5 - t4;
   }
   const Clock::time_point loop_end = Clock::now();
   result.cpu_time = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;

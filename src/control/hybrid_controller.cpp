@@ -67,6 +67,7 @@ HybridController::HybridController(const model::RobotModel& robot,
   p_desired_.setZero();
   R_desired_.setIdentity();
   qd_prev_.setZero();
+  singular_vector_.setConstant(1.0 / std::sqrt(6.0));
 }
 
 void HybridController::kinematics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
@@ -280,9 +281,24 @@ const Vector6d& HybridController::step(const Eigen::VectorXd& q, const Eigen::Ve
     a_dot_v.head<3>() = R_wt * w_frame.cross(V.head<3>());
     a_dot_v.tail<3>() = R_wt * w_frame.cross(V.tail<3>());
     Vector6d b = A * a_task + a_dot_v - jdot_qdot_;
-    const Eigen::JacobiSVD<Matrix6d> svd(J_);
-    state_.sigma_min = svd.singularValues()[5];
-    state_.dls_active = state_.sigma_min < kDlsThreshold;
+    // σ_min(J_o) by inverse power iteration on (J_oᵀ J_o)⁻¹ = J_o⁻¹ J_o⁻ᵀ with the LU the solve
+    // needs anyway, warm-started from the last step (one iteration per step: J_o changes little
+    // in 1 ms; Golub & Van Loan, Matrix Computations, §7.6.1). Near the threshold the exact SVD
+    // decides.
+    lu_.compute(J_);
+    const Vector6d u = lu_.transpose().solve(singular_vector_);
+    const double u_norm = u.norm();
+    double sigma = std::isfinite(u_norm) && u_norm > 0 ? 1.0 / u_norm : 0.0;
+    if (sigma > 0) {
+      const Vector6d v = lu_.solve(u);
+      if (v.allFinite() && v.norm() > 0) singular_vector_ = v.normalized();
+    }
+    if (sigma < 2.0 * kDlsThreshold) {
+      const Eigen::JacobiSVD<Matrix6d> svd(J_);
+      sigma = svd.singularValues()[5];
+    }
+    state_.sigma_min = sigma;
+    state_.dls_active = sigma < kDlsThreshold;
     if (state_.dls_active) {
       // Damped least squares, λ² = λ_max² (1 − (σ/ε)²) inside the region (Chiaverini 1997).
       const double ratio = state_.sigma_min / kDlsThreshold;
@@ -294,7 +310,6 @@ const Vector6d& HybridController::step(const Eigen::VectorXd& q, const Eigen::Ve
       qdd_.noalias() = J_.transpose() * y;
       ++dls_steps_;
     } else {
-      lu_.compute(J_);
       qdd_ = lu_.solve(b);
     }
     // τ = M q̈* + n + J_oᵀ A F* (CONTROL.md 4).

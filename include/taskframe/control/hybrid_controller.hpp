@@ -61,7 +61,7 @@ struct ControllerState {
   Vector6d wrench_command = Vector6d::Zero();   ///< F* on the force axes
   task::PathPoint path_point;  ///< closest path point to o_T (s, lateral, tangent, κ)
   double path_error = 0;       ///< m, |lateral offset|
-  double sigma_min = 0;        ///< smallest singular value estimate of J_o
+  double sigma_min = 0;        ///< smallest singular value of J_o (power-iteration estimate)
   bool dls_active = false;
   bool finite = true;  ///< false when a NaN or Inf appeared (the runner stops)
 };
@@ -127,6 +127,7 @@ class HybridController {
   Vector6d n_, jdot_qdot_, twist_world_, qdd_, qdd_prev_, qd_prev_, tau_, accel_world_;
   Eigen::PartialPivLU<Matrix6d> lu_;
   Eigen::LLT<Matrix6d> llt_;
+  Vector6d singular_vector_;  // right singular vector estimate of σ_min
   Eigen::Vector3d p_desired_;
   Eigen::Matrix3d R_desired_;
   Vector6d integral_ = Vector6d::Zero();

@@ -1,0 +1,87 @@
+// The controller's pieces without Bullet: payload merge, contact-wrench estimation, σ_min.
+#include <Eigen/SVD>
+#include <catch2/catch.hpp>
+
+#include "hybrid_fixture.hpp"
+#include "taskframe/control/hybrid_controller.hpp"
+#include "taskframe/dynamics/dynamics.hpp"
+#include "taskframe/kinematics/jacobian.hpp"
+#include "taskframe/model/payload.hpp"
+
+using namespace taskframe;
+
+namespace {
+
+control::GrippedPayload payloadOf(const task::HybridTask& task) {
+  const auto& p = task.settings.scene.payload;
+  control::GrippedPayload g;
+  g.inertial = model::solidCylinder(p.mass, p.radius, p.height);
+  g.T_tool_payload = p.T_tool_payload;
+  g.p_payload_base = Eigen::Vector3d(0, 0, -0.5 * p.height);
+  return g;
+}
+
+Eigen::VectorXd someQ() {
+  Eigen::VectorXd q(6);
+  q << 2.53, -1.22, 2.23, -2.58, -1.57, 2.53;  // near the task's start pose
+  return q;
+}
+
+}  // namespace
+
+TEST_CASE("the merged payload adds exactly its own gravity torque J_cᵀ m g") {
+  const task::HybridTask task = hybrid_test::taskWithPath("");
+  const control::GrippedPayload p = payloadOf(task);
+  const model::RobotModel merged = model::withPayload(task.robot, p.inertial, p.T_tool_payload);
+  model::Workspace ws_arm(task.robot), ws_merged(merged);
+  const Eigen::VectorXd q = someQ();
+  const Eigen::VectorXd g_arm = dynamics::gravity(task.robot, ws_arm, q);
+  const Eigen::VectorXd g_merged = dynamics::gravity(merged, ws_merged, q);
+  // Independent: the payload's centre as a point mass on the last link, τ = −J_cᵀ m g.
+  const Eigen::Vector3d c_link =
+      model::toolPointInLastLink(task.robot, p.T_tool_payload.translation());
+  const Eigen::MatrixXd J_c = kinematics::pointJacobian(task.robot, ws_arm, q, 5, c_link);
+  const Eigen::VectorXd expected =
+      g_arm - J_c.topRows<3>().transpose() * (p.inertial.mass * task.robot.gravity);
+  CHECK((g_merged - expected).norm() <= 1e-12 * (1 + expected.norm()));
+}
+
+TEST_CASE("a free payload's predicted reading maps to zero contact wrench; σ_min matches SVD") {
+  const task::HybridTask task = hybrid_test::taskWithPath("");
+  control::HybridController c(task.robot, Eigen::Isometry3d::Identity(), payloadOf(task),
+                              task.settings.controller, task.task_frame, &*task.path, 0.001);
+  const Eigen::VectorXd q = someQ();
+  Eigen::VectorXd qd(6);
+  qd << 0.1, -0.2, 0.15, 0.05, -0.1, 0.2;
+  control::AxisCommand hold;
+  const control::Vector6d zero = control::Vector6d::Zero();
+  c.reset(q, qd, zero);
+  for (int i = 0; i < 50; ++i) c.step(q, qd, zero, hold);
+  control::Vector6d accel;
+  accel << 0.3, -0.1, 0.2, 1.0, -0.5, 0.7;
+  const control::Vector6d reading = c.freeSensorReading(accel);
+  // Static check of the sign convention: hanging at rest the payload pulls the flange down by
+  // its weight (tool axes): |f| = m g.
+  CHECK(reading.head<3>().norm() > 0);
+  CHECK(c.contactWrenchWorld(reading, accel).norm() <= 1e-12);
+  // A known contact force F (payload on environment, world) at o_T: Newton–Euler on the payload
+  // gives f_flange→payload = (free) + F, so the reading (payload on flange) shifts by −F and its
+  // moment about the tool origin by −(o_T − t) × F; the estimate must return F.
+  control::Vector6d pushed = reading;
+  const Eigen::Matrix3d R_wt = c.state().T_world_tool.linear();
+  const Eigen::Vector3d F(0.5, -1.0, -10.0);
+  pushed.head<3>() -= R_wt.transpose() * F;
+  const Eigen::Vector3d r =
+      c.state().T_world_task.translation() - c.state().T_world_tool.translation();
+  pushed.tail<3>() -= R_wt.transpose() * r.cross(F);
+  const control::Vector6d est = c.contactWrenchWorld(pushed, accel);
+  CHECK((est.head<3>() - F).norm() <= 1e-12);
+  CHECK(est.tail<3>().norm() <= 1e-12);  // applied at o_T: no moment about o_T
+  // σ_min by warm-started power iteration equals the SVD's after 50 steps at a fixed q.
+  model::Workspace ws(c.model());
+  const Eigen::Vector3d p_link = model::toolPointInLastLink(
+      c.model(), payloadOf(task).T_tool_payload * payloadOf(task).p_payload_base);
+  const Eigen::MatrixXd J = kinematics::pointJacobian(c.model(), ws, q, 5, p_link);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
+  CHECK(c.state().sigma_min == Approx(svd.singularValues()[5]).epsilon(1e-6));
+}
