@@ -1,5 +1,7 @@
 #include "taskframe/kinematics/forward_kinematics.hpp"
 
+#include <cmath>
+
 namespace taskframe::kinematics {
 
 Eigen::Isometry3d jointMotion(const model::Body& body, double theta) {
@@ -21,8 +23,42 @@ void forwardKinematics(const model::RobotModel& model, model::Workspace& ws,
   }
   for (int i = 0; i < model.dof(); ++i) {
     const model::Body& body = model.bodies[i];
-    ws.T_parent_body[i] = body.T_parent_joint * jointMotion(body, ws.theta[i]);
-    ws.T_world_body[i] = i == 0 ? ws.T_parent_body[i] : ws.T_world_body[i - 1] * ws.T_parent_body[i];
+    Eigen::Isometry3d& T = ws.T_parent_body[i];
+    const Eigen::Matrix3d& R0 = body.T_parent_joint.linear();
+    const double theta = ws.theta[i];
+    if (body.type == model::JointType::kRevolute) {
+      // T_parent_joint · Rot(axis, θ) with one sin/cos. About z (every DH joint) the product
+      // only mixes two columns: R0 Rz(θ) = [c r0 + s r1, −s r0 + c r1, r2].
+      const double s = std::sin(theta), c = std::cos(theta);
+      const Eigen::Vector3d& a = body.axis;
+      if (a.x() == 0 && a.y() == 0 && a.z() == 1) {
+        T.linear().col(0) = c * R0.col(0) + s * R0.col(1);
+        T.linear().col(1) = c * R0.col(1) - s * R0.col(0);
+        T.linear().col(2) = R0.col(2);
+      } else {
+        // Rodrigues: R = c I + s [a]× + (1 − c) a aᵀ (Murray–Li–Sastry, eq. 2.14).
+        Eigen::Matrix3d R = (1 - c) * a * a.transpose();
+        R.diagonal().array() += c;
+        R(0, 1) -= s * a.z();
+        R(1, 0) += s * a.z();
+        R(0, 2) += s * a.y();
+        R(2, 0) -= s * a.y();
+        R(1, 2) -= s * a.x();
+        R(2, 1) += s * a.x();
+        T.linear().noalias() = R0 * R;
+      }
+      T.translation() = body.T_parent_joint.translation();
+    } else {
+      T.linear() = R0;
+      T.translation() = body.T_parent_joint.translation() + R0 * (theta * body.axis);
+    }
+    if (i == 0) {
+      ws.T_world_body[i] = T;
+    } else {
+      const Eigen::Isometry3d& W = ws.T_world_body[i - 1];
+      ws.T_world_body[i].linear().noalias() = W.linear() * T.linear();
+      ws.T_world_body[i].translation() = W.linear() * T.translation() + W.translation();
+    }
   }
 }
 
