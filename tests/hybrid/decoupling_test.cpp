@@ -4,6 +4,8 @@
 #include <catch2/catch.hpp>
 #include <iomanip>
 #include <map>
+#include <sstream>
+#include <string_view>
 #include <vector>
 
 #include "hybrid_fixture.hpp"
@@ -182,8 +184,9 @@ TEST_CASE("task-frame errors do not depend on where the scene points (decoupling
     return o.str();
   };
   const task::HybridTask plain = taskWithPath(kStraight);
-  const task::HybridTask turned =
-      taskWithPath("[" + rotated(0.45, -0.15) + ", " + rotated(0.45, 0.10) + "]");
+  std::ostringstream turned_points;
+  turned_points << "[" << rotated(0.45, -0.15) << ", " << rotated(0.45, 0.10) << "]";
+  const task::HybridTask turned = taskWithPath(turned_points.str());
   Eigen::Isometry3d T_world_base = Eigen::Isometry3d::Identity();
   T_world_base.linear() = Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Stepped s0 = pushed(plain);
@@ -191,7 +194,7 @@ TEST_CASE("task-frame errors do not depend on where the scene points (decoupling
   REQUIRE(s0.run.phases.size() == s1.run.phases.size());
   const double t0 = s0.t_step, t1 = s0.t_step + 0.6;
   for (const char* q : {"path_error", "v_y", "v_x"}) {
-    const std::string ref = std::string(q) == "v_x" ? "v_x_ref" : "";
+    const char* ref = std::string_view(q) == "v_x" ? "v_x_ref" : "";
     const double e0 = maxAbs(s0.run.log, q, t0, t1, ref);
     const double e1 = maxAbs(s1.run.log, q, t0, t1, ref);
     INFO(q << ": " << e0 << " vs " << e1);

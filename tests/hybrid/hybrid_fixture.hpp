@@ -31,7 +31,10 @@ inline taskframe::task::HybridTask taskWithPath(const std::string& points) {
   const std::size_t a = text.find(key);
   const std::size_t b = text.find("]]", a);
   if (a != std::string::npos && !points.empty()) {
-    text = text.substr(0, a) + "points: " + points + text.substr(b + 2);
+    // (Built with a stream: GCC 12 at -O3 warns falsely on chained std::string +, PR 105329.)
+    std::ostringstream edited;
+    edited << text.substr(0, a) << "points: " << points << text.substr(b + 2);
+    text = edited.str();
   }
   const auto reader = taskframe::yaml::Reader::fromString(text, taskFile());
   taskframe::task::HybridTask task = taskframe::task::readHybridTask(reader);

@@ -1,0 +1,210 @@
+// `taskframe run` for `kind: hybrid` (issue 4): the cylinder slid along a path on a frictionless
+// plane under the hybrid controller in Bullet. Prints the constraint table with what the physics
+// did, writes DIR/log.csv and DIR/summary.json (contract keys of issue 4).
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+#include "commands.hpp"
+#include "taskframe/sim/hybrid_evaluation.hpp"
+#include "taskframe/sim/hybrid_run.hpp"
+#include "taskframe/sim/replay_recorder.hpp"
+#include "taskframe/task/hybrid_task.hpp"
+
+namespace taskframe::app {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+const char* unitOf(const std::string& q) {
+  if (q[0] == 'v') return "m/s";
+  if (q[0] == 'w') return "rad/s";
+  if (q[0] == 'f') return "N";
+  return "N·m";
+}
+
+std::string referenceText(const task::ArtificialConstraint& a) {
+  if (a.reference.isPathSpeed()) return "path-speed";
+  if (a.reference.pieces.size() == 1 &&
+      a.reference.pieces[0].type == task::TimeFunction::Type::kConstant) {
+    std::ostringstream o;
+    o << a.reference.pieces[0].value;
+    return o.str();
+  }
+  return "f(t)";
+}
+
+Json statJson(const sim::AxisStat& s, bool with_reference) {
+  Json j = Json::object();
+  if (with_reference) j["reference"] = s.reference;
+  j["rms_error"] = s.rms_error;
+  j["max_error"] = s.max_error;
+  return j;
+}
+
+Json hybridSummary(const task::HybridTask& task, const sim::HybridRunResult& run,
+                   const sim::HybridEvaluation& ev, bool ok) {
+  Json s = Json::object();
+  s["ok"] = ok;
+  s["task"] = task.name;
+  Json phases = Json(Json::Array{});
+  for (const auto& p : run.phases) {
+    Json j = Json::object();
+    j["name"] = p.name;
+    j["start"] = p.start;
+    j["end"] = p.end;
+    phases.push(j);
+  }
+  s["phases"] = phases;
+  Json art = Json::object(), nat = Json::object();
+  for (const auto& a : ev.artificial) art[a.quantity] = statJson(a, true);
+  for (const auto& a : ev.natural) nat[a.quantity] = statJson(a, false);
+  s["artificial"] = art;
+  s["natural"] = nat;
+  s["path_error_max"] = ev.path_error_max;
+  Json contact = Json::object();
+  contact["lost_time"] = ev.contact_lost_time;
+  contact["tilt_max"] = ev.tilt_max;
+  contact["points_min"] = ev.points_min;
+  contact["cop_margin_min"] = ev.cop_margin_min;
+  contact["moment_rms"] = ev.contact_moment_rms;
+  contact["loss_detected"] = run.contact_lost;
+  contact["loss_detected_at"] = run.contact_lost ? Json(run.contact_lost_at) : Json();
+  contact["safe_hold"] = run.contact_lost;
+  s["contact"] = contact;
+  s["real_time_factor"] = run.real_time_factor;
+  s["controller_step_us"] = run.controller_step_us;
+  Json timing = Json::object();
+  timing["bullet_step_us"] = run.bullet_step_us;
+  timing["controller_step_us"] = run.controller_step_us;
+  timing["ground_truth_and_sensor_us"] = run.sensing_us;
+  timing["logging_us"] = run.logging_us;
+  timing["wall_time_s"] = run.wall_time;
+  timing["cpu_time_s"] = run.cpu_time;
+  timing["real_time_factor_cpu"] = run.real_time_factor_cpu;
+  timing["sim_time_s"] = run.sim_time;
+  s["timing"] = timing;
+  Json targets = Json::object();
+  targets["settle"] = ev.settle;
+  targets["window_start"] = ev.window_start;
+  targets["window_end"] = ev.window_end;
+  targets["path_error_rms"] = ev.path_error_rms;
+  targets["v_x_relative_rms_straight"] = ev.v_x_relative_rms_straight;
+  s["targets"] = targets;
+  Json dls = Json::object();
+  dls["active_steps"] = static_cast<double>(run.dls_steps);
+  s["dls"] = dls;
+  Json sat = Json::object();
+  sat["steps"] = static_cast<double>(run.saturated_steps);
+  Json per = Json(Json::Array{});
+  for (long v : run.saturated_per_joint) per.push(static_cast<double>(v));
+  sat["per_joint"] = per;
+  s["torque_saturation"] = sat;
+  Json ex = Json(Json::Array{});
+  for (const auto& e : ev.expectations) {
+    Json j = Json::object();
+    j["quantity"] = e.expectation.quantity;
+    j["phase"] = e.expectation.phase;
+    if (e.expectation.rms) j["rms_bound"] = *e.expectation.rms;
+    if (e.expectation.max) j["max_bound"] = *e.expectation.max;
+    j["rms"] = e.rms;
+    j["max"] = e.max;
+    j["ok"] = e.ok;
+    ex.push(j);
+  }
+  s["expectations"] = ex;
+  return s;
+}
+
+void printHybridTable(const task::HybridTask& task, const sim::HybridRunResult& run,
+                      const sim::HybridEvaluation& ev) {
+  std::printf(
+      "%s: %s, %zu phases, %.3f s simulated in %.3f s wall, %.3f s CPU "
+      "(real-time factor %.1f wall, %.1f CPU)\n",
+      task.name.c_str(), task.robot.name.c_str(), task.phases.size(), run.sim_time, run.wall_time,
+      run.cpu_time, run.real_time_factor, run.real_time_factor_cpu);
+  std::printf("\nphase timeline\n");
+  for (const auto& p : run.phases)
+    std::printf("  %-12s %7.3f -> %7.3f s\n", p.name.c_str(), p.start, p.end);
+  std::printf(
+      "\nconstraints in the contact phases, after %.1f s of settling (t = %.3f .. %.3f s)\n",
+      ev.settle, ev.window_start, ev.window_end);
+  std::printf("  %-4s | %-22s %-10s %-10s | %-20s %-10s %-10s %-10s\n", "axis", "natural", "rms",
+              "max", "artificial", "reference", "rms err", "max err");
+  const char* axes[6] = {"x", "y", "z", "rx", "ry", "rz"};
+  const task::Phase* slide = nullptr;
+  for (const auto& p : task.phases)
+    if (p.in_contact && !slide) slide = &p;
+  for (int i = 0; i < 6; ++i) {
+    const sim::AxisStat& n = ev.natural[i];
+    const sim::AxisStat& a = ev.artificial[i];
+    const std::string nat = n.quantity + " = 0 " + unitOf(n.quantity);
+    const std::string art = a.quantity + " = " +
+                            (slide ? referenceText(slide->artificial[i]) : std::string("?")) +
+                            (a.quantity == "f_z" ? " (10ms)" : "");
+    std::printf("  %-4s | %-22s %-10.3g %-10.3g | %-20s %-10.4g %-10.3g %-10.3g\n", axes[i],
+                nat.c_str(), n.rms_error, n.max_error, art.c_str(), a.reference, a.rms_error,
+                a.max_error);
+  }
+  std::printf("\npath error (true base centre to path): max %.3f mm, rms %.3f mm\n",
+              ev.path_error_max * 1e3, ev.path_error_rms * 1e3);
+  std::printf("v_x on straight parts: rms error %.2f %% of the path speed\n",
+              ev.v_x_relative_rms_straight * 100);
+  std::printf(
+      "contact: points min %d, lost %.3f s, tilt max %.4f deg, CoP margin min %.2f mm, "
+      "moment rms %.5f N·m\n",
+      ev.points_min, ev.contact_lost_time, ev.tilt_max * 180 / kPi, ev.cop_margin_min * 1e3,
+      ev.contact_moment_rms);
+  if (run.contact_lost)
+    std::printf("contact LOST: detected at t = %.3f s, arm in safe hold\n", run.contact_lost_at);
+  std::printf("damped least squares active: %ld steps; torque saturation: %ld steps\n",
+              run.dls_steps, run.saturated_steps);
+  std::printf(
+      "per step: controller %.2f us, Bullet %.2f us, ground truth + sensor %.2f us, "
+      "logging %.2f us\n",
+      run.controller_step_us, run.bullet_step_us, run.sensing_us, run.logging_us);
+  if (!ev.expectations.empty()) {
+    std::printf("\nexpectations\n");
+    for (const auto& e : ev.expectations) {
+      std::printf("  %-14s %-10s rms %-10.4g", e.expectation.quantity.c_str(),
+                  e.expectation.phase.c_str(), e.rms);
+      if (e.expectation.rms) std::printf("(<= %-8.4g) ", *e.expectation.rms);
+      std::printf("max %-10.4g", e.max);
+      if (e.expectation.max) std::printf("(<= %-8.4g) ", *e.expectation.max);
+      std::printf(" %s\n", e.ok ? "ok" : "FAILED");
+    }
+  }
+}
+
+}  // namespace
+
+int runHybridTask(const yaml::Reader& reader, const RunOptions& options) {
+  const task::HybridTask task = task::readHybridTask(reader);
+  const std::filesystem::path dir = outputDir(options, task.name);
+  sim::ReplayRecorder replay;
+  sim::HybridRunResult run = sim::runHybrid(task, {}, &replay);
+  if (run.unreachable) {
+    std::cerr << reader.path().string() << ": error: " << *run.unreachable << "\n";
+    return kExitBadInput;
+  }
+  run.log.write((dir / "log.csv").string(), run.phase_column, run.phase_names);
+  replay.write(dir / "replay.json");
+  const sim::HybridEvaluation ev = sim::evaluateHybrid(task, run);
+  const bool ok = !run.diverged && run.completed && !run.contact_lost && ev.expectations_ok;
+  if (!options.json && !options.quiet) printHybridTable(task, run, ev);
+  writeSummary(options, dir, hybridSummary(task, run, ev, ok));
+  if (run.diverged) {
+    std::cerr << "run failed: " << run.failure << "\n";
+    return kExitRunFailed;
+  }
+  if (!ok) {
+    std::cerr << "run finished, but "
+              << (run.contact_lost ? "the contact was lost" : "an expectation failed") << "\n";
+    return kExitExpectationFailed;
+  }
+  return kExitOk;
+}
+
+}  // namespace taskframe::app

@@ -1,0 +1,86 @@
+// The README's main command end to end: `taskframe run tasks/cylinder_slide.yaml`.
+#include <yaml-cpp/yaml.h>
+
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+int run(const std::string& args, std::string& out, std::string& err) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "taskframe_hybrid_cli";
+  std::filesystem::create_directories(dir);
+  const std::string o = (dir / "stdout").string(), e = (dir / "stderr").string();
+  std::ostringstream command;
+  command << TASKFRAME_BINARY << " " << args << " >" << o << " 2>" << e;
+  const std::string cmd = command.str();
+  const int status = std::system(cmd.c_str());
+  auto slurp = [](const std::string& f) {
+    std::ifstream in(f);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  out = slurp(o);
+  err = slurp(e);
+  return WEXITSTATUS(status);
+}
+
+}  // namespace
+
+TEST_CASE(
+    "taskframe run tasks/cylinder_slide.yaml meets its expectations and writes the contract") {
+  const std::filesystem::path out_dir =
+      std::filesystem::temp_directory_path() / "taskframe_hybrid_cli" / "run";
+  std::string out, err;
+  const int code =
+      run("run " + std::string(TASKFRAME_SOURCE_DIR) +
+              "/tasks/cylinder_slide.yaml --json --no-report --out " + out_dir.string(),
+          out, err);
+  INFO(err);
+  CHECK(code == 0);
+  const YAML::Node s = YAML::Load(out);  // JSON is YAML
+  CHECK(s["ok"].as<bool>());
+  for (const char* key : {"ok", "phases", "artificial", "natural", "path_error_max", "contact",
+                          "real_time_factor", "controller_step_us"}) {
+    INFO(key);
+    CHECK(s[key]);
+  }
+  for (const char* key : {"lost_time", "tilt_max", "points_min", "cop_margin_min"}) {
+    INFO(key);
+    CHECK(s["contact"][key]);
+  }
+  REQUIRE(s["phases"].size() == 4);
+  CHECK(s["phases"][2]["name"].as<std::string>() == "slide");
+  CHECK(s["artificial"]["f_z"]["reference"].as<double>() == Approx(-10));
+  CHECK(s["artificial"]["f_z"]["rms_error"].as<double>() <= 0.1);
+  CHECK(s["artificial"]["f_z"]["max_error"].as<double>() <= 0.5);
+  CHECK(s["path_error_max"].as<double>() <= 0.5e-3);
+  CHECK(s["contact"]["lost_time"].as<double>() == 0);
+  // The log has the task-frame quantities with their references and the phase column.
+  std::ifstream log(out_dir / "log.csv");
+  std::string header;
+  std::getline(log, header);
+  for (const char* column : {"t,", ",phase,", ",v_x,", ",v_x_ref,", ",f_z,", ",f_z_ref,", ",q1,",
+                             ",tau1,", ",sensor_f_z,", ",path_error,", ",tilt,"}) {
+    INFO(column);
+    CHECK(header.find(column) != std::string::npos);
+  }
+}
+
+TEST_CASE("an unreachable path exits 2 before simulating and names its first bad point") {
+  std::string out, err;
+  const std::string file =
+      std::string(TASKFRAME_SOURCE_DIR) + "/tests/hybrid/data/unreachable_path.yaml";
+  const int code =
+      run("run " + file + " --quiet --no-report --out " +
+              (std::filesystem::temp_directory_path() / "taskframe_hybrid_cli" / "bad").string(),
+          out, err);
+  CHECK(code == 2);
+  INFO(err);
+  CHECK(err.find("unreachable_path.yaml: error: path point s = ") != std::string::npos);
+  CHECK(err.find("is unreachable") != std::string::npos);
+}
