@@ -36,10 +36,10 @@ TEST_CASE(
   const std::filesystem::path out_dir =
       std::filesystem::temp_directory_path() / "taskframe_hybrid_cli" / "run";
   std::string out, err;
-  const int code =
-      run("run " + std::string(TASKFRAME_SOURCE_DIR) +
-              "/tasks/cylinder_slide.yaml --json --no-report --out " + out_dir.string(),
-          out, err);
+  std::ostringstream args;  // a stream: GCC 12 -O3 warns falsely on chained string + (PR 105329)
+  args << "run " << TASKFRAME_SOURCE_DIR << "/tasks/cylinder_slide.yaml --json --no-report --out "
+       << out_dir.string();
+  const int code = run(args.str(), out, err);
   INFO(err);
   CHECK(code == 0);
   const YAML::Node s = YAML::Load(out);  // JSON is YAML
@@ -73,12 +73,11 @@ TEST_CASE(
 
 TEST_CASE("an unreachable path exits 2 before simulating and names its first bad point") {
   std::string out, err;
-  const std::string file =
-      std::string(TASKFRAME_SOURCE_DIR) + "/tests/hybrid/data/unreachable_path.yaml";
-  const int code =
-      run("run " + file + " --quiet --no-report --out " +
-              (std::filesystem::temp_directory_path() / "taskframe_hybrid_cli" / "bad").string(),
-          out, err);
+  std::ostringstream args;
+  args << "run " << TASKFRAME_SOURCE_DIR << "/tests/hybrid/data/unreachable_path.yaml"
+       << " --quiet --no-report --out "
+       << (std::filesystem::temp_directory_path() / "taskframe_hybrid_cli" / "bad").string();
+  const int code = run(args.str(), out, err);
   CHECK(code == 2);
   INFO(err);
   CHECK(err.find("unreachable_path.yaml: error: path point s = ") != std::string::npos);

@@ -14,7 +14,9 @@
 namespace hybrid_test {
 
 inline std::string taskFile() {
-  return std::string(TASKFRAME_SOURCE_DIR) + "/tasks/cylinder_slide.yaml";
+  std::ostringstream f;  // a stream: GCC 12 -O3 warns falsely on chained string + (PR 105329)
+  f << TASKFRAME_SOURCE_DIR << "/tasks/cylinder_slide.yaml";
+  return f.str();
 }
 
 inline std::string readText(const std::string& file) {
