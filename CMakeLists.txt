@@ -46,6 +46,7 @@ target_link_libraries(taskframe_sim PUBLIC taskframe_core PkgConfig::BULLET)
 file(GLOB_RECURSE taskframe_app_sources CONFIGURE_DEPENDS apps/*.cpp)
 add_executable(taskframe ${taskframe_app_sources})
 target_link_libraries(taskframe PRIVATE taskframe_sim CLI11::CLI11)
+include(cmake/embed_schemas.cmake)  # schema/*.schema.json for `taskframe schema`
 include(cmake/report_template.cmake)  # the run report page, embedded (docs/report.md)
 
 enable_testing()

@@ -40,5 +40,7 @@ int runCommand(const RunOptions& options);
 int checkCommand(const std::filesystem::path& file);
 int dynamicsCommand(const std::filesystem::path& robot, const std::string& q,
                     const std::string& qd, bool json);
+/// `taskframe schema [KIND] [--out DIR]` (apps/schema_command.cpp).
+int schemaCommand(const std::string& kind, const std::filesystem::path& out_dir);
 
 }  // namespace taskframe::app

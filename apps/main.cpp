@@ -29,6 +29,11 @@ int main(int argc, char** argv) {
   report->add_option("DIR", report_dir, "run folder (holds log.csv, summary.json, replay.json)")
       ->required();
 
+  std::string schema_kind, schema_out;
+  auto* schema = app.add_subcommand("schema", "print the JSON Schema of the task and robot files");
+  schema->add_option("KIND", schema_kind, "one file kind (hybrid, robot, ...); default: all");
+  schema->add_option("--out", schema_out, "write taskframe.schema.json and <kind>.schema.json here");
+
   std::string q, qd;
   bool json = false;
   auto* dynamics = app.add_subcommand("dynamics", "M(q), c(q, qd), g(q) of a robot");
@@ -52,6 +57,7 @@ int main(int argc, char** argv) {
       return runCommand(run_options);
     }
     if (*dynamics) return dynamicsCommand(file, q, qd, json);
+    if (*schema) return schemaCommand(schema_kind, schema_out);
     if (*report) return reportCommand(report_dir);
   } catch (const taskframe::yaml::SpecError& e) {
     std::cerr << e.what() << "\n";

@@ -8,6 +8,8 @@
 
 namespace taskframe::app {
 
+int checkHybrid(const yaml::Reader& reader);  // check_hybrid.cpp
+
 int runKinematic(const yaml::Reader& reader, const RunOptions& options);  // run_kinematic.cpp
 int checkKinematic(const yaml::Reader& reader);
 
@@ -29,6 +31,7 @@ constexpr TaskKind kTaskKinds[] = {
     {"time-scaling", runTimeScaling, checkTimeScaling},
     {"kinematic", runKinematic, checkKinematic},
     {"regulation", runRegulation, checkRegulation},
+    {"hybrid", nullptr, checkHybrid},  // runner: issue 4 (the hybrid engineer)
     {nullptr, nullptr, nullptr},
 };
 
@@ -48,7 +51,13 @@ const TaskKind& findKind(const yaml::Reader& reader) {
 
 int runCommand(const RunOptions& options) {
   const yaml::Reader reader = yaml::Reader::load(options.file);
-  return runWithReport(reader, options, findKind(reader).run);
+  const TaskKind& kind = findKind(reader);
+  if (!kind.run) {
+    std::cerr << reader.path().string() << ": error: task kind '" << kind.name
+              << "' has no runner yet (taskframe check validates it)\n";
+    return kExitRunFailed;
+  }
+  return runWithReport(reader, options, kind.run);
 }
 
 int checkCommand(const std::filesystem::path& file) {

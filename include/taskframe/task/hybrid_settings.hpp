@@ -6,8 +6,9 @@
 /// hybrid engineer (issue 4) may add fields and keys here and in that reader. When you add a
 /// key: add the field with its default and unit here, read and validate it in the reader (add it
 /// to the section's expectKeys list), add it to schema/hybrid.schema.json and to
-/// docs/task-language.md. Do not add top-level keys here: the top level belongs to
-/// readHybridTask.
+/// docs/task-language.md. A new top-level section (e.g. fault injection or the coupling test)
+/// goes into kHybridSettingsSections below and is read in readHybridSettings: readHybridTask
+/// accepts exactly those sections next to its own keys.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -74,6 +75,9 @@ struct HybridSettings {
   SensorSettings sensor;
   SimSettings sim;
 };
+
+/// The top-level keys of a hybrid task that readHybridSettings reads.
+inline constexpr const char* kHybridSettingsSections[] = {"scene", "controller", "sensor", "sim"};
 
 /// Reads the optional sections `scene`, `controller`, `sensor`, `sim` of `root` (a task map);
 /// absent sections and keys keep the defaults above. Throws yaml::SpecError.

@@ -162,6 +162,12 @@ struct HybridTask {
 /// is on the wrench.
 Selection selectionOf(const std::array<ArtificialConstraint, kAxisCount>& artificial);
 
+/// Whether a completion condition holds, given the time since the phase started (s), the path
+/// progress s (m; `path_end` true when it has reached the end) and the measured twist and
+/// wrench in the task frame. Recursive over kAny/kAll; allocation-free, never throws.
+bool conditionHolds(const Condition& condition, double phase_time, bool path_end,
+                    const Vector6d& twist_task, const Vector6d& wrench_task);
+
 /// Reads and validates a `kind: hybrid` task (the root of `reader`). Every mistake throws
 /// yaml::SpecError at the offending node. The robot is read with model::readRobot from the
 /// `robot:` path, relative to the task file.

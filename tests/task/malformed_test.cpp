@@ -1,0 +1,316 @@
+// Malformed hybrid tasks: each mistake gives its exact message at its LINE:COL (issue 3). The
+// files are built from one valid base by replacing lines, so the position of every mistake can
+// be read off the text below (lines and columns are 1-based; the column is the offending
+// token's first character).
+#include <catch2/catch.hpp>
+#include <map>
+#include <sstream>
+
+#include "taskframe/task/hybrid_task.hpp"
+
+using namespace taskframe;
+
+namespace {
+
+// A valid task; line numbers on the right.
+const std::vector<std::string> kBase = {
+    "kind: hybrid",                                                                 // 1
+    "name: t",                                                                      // 2
+    "robot: robots/ur5e.yaml",                                                      // 3
+    "task_frame: {origin: payload-base-center, z: plane-normal, x: path-tangent}",  // 4
+    "contact: {type: face-on-plane, friction: 0}",                                  // 5
+    "path: {type: line, points: [[0.4, -0.1], [0.4, 0.1]], speed: 0.05}",           // 6
+    "constraints:",                                                                 // 7
+    "  natural: {f_x: 0, f_y: 0, v_z: 0, w_x: 0, w_y: 0, m_z: 0}",                  // 8
+    "  artificial: {v_x: path-speed, v_y: 0, f_z: -10, m_x: 0, m_y: 0, w_z: 0}",    // 9
+    "sim: {dt: 0.001, duration: 10}",                                               // 10
+};
+
+/// The base with lines replaced (1-based; an empty replacement removes the line's text).
+std::string edited(const std::map<int, std::string>& replace) {
+  std::ostringstream os;
+  for (size_t i = 0; i < kBase.size(); ++i) {
+    auto it = replace.find(static_cast<int>(i) + 1);
+    os << (it == replace.end() ? kBase[i] : it->second) << "\n";
+  }
+  for (const auto& [line, text] : replace) {
+    if (line > static_cast<int>(kBase.size())) os << text << "\n";
+  }
+  return os.str();
+}
+
+const std::string kFile = std::string(TASKFRAME_SOURCE_DIR) + "/tasks/bad.yaml";
+
+/// The error text (without the file name) that reading `text` gives, or "ok".
+std::string errorOf(const std::string& text) {
+  try {
+    task::readHybridTask(yaml::Reader::fromString(text, kFile));
+  } catch (const yaml::SpecError& e) {
+    const std::string what = e.what();
+    return what.substr(kFile.size() + 1);
+  }
+  return "ok";
+}
+
+}  // namespace
+
+TEST_CASE("The base task is valid") { CHECK(errorOf(edited({})) == "ok"); }
+
+TEST_CASE("Malformed hybrid tasks give the exact message at LINE:COL") {
+  // `token`: the text the error must point at; the expected column is where it first occurs
+  // on the expected line (so no column is counted by hand). Empty: the column as written.
+  struct Case {
+    const char* what;
+    std::map<int, std::string> edit;
+    std::string expected;
+    std::string token;
+  };
+  const std::vector<Case> cases = {
+      {"YAML syntax error",
+       {{8, "  natural: {f_x: 0, f_y: 0, v_z: 0, w_x: 0, w_y: 0, m_z: 0"}},
+       "9:3: error: YAML syntax: end of map flow not found",
+       ": {v_x"},  // yaml-cpp notices the unclosed map at the next key's colon
+      {"unknown top-level key",
+       {{11, "gains: {kp: 1}"}},
+       "11:1: error: unknown key 'gains' in a hybrid task (allowed: kind, name, robot, "
+       "task_frame, contact, path, constraints, phases, expect, scene, controller, sensor, sim)",
+       "gains"},
+      {"missing axis (natural), no contact model",
+       {{5, ""}, {8, "  natural: {f_x: 0, f_y: 0, v_z: 0, w_x: 0, w_y: 0}"}},
+       "8:12: error: axis rz has no natural constraint: write w_z or m_z under "
+       "constraints.natural or give a contact model (contact: {type: …})",
+       "{f_x"},
+      {"missing axis (artificial)",
+       {{9, "  artificial: {v_x: path-speed, v_y: 0, f_z: -10, m_x: 0, m_y: 0}"}},
+       "9:15: error: axis rz has no artificial constraint in constraints.artificial: write w_z "
+       "(its natural constraint is m_z = 0)",
+       "{v_x"},
+      {"duplicate axis (natural: v_x and f_x)",
+       {{8, "  natural: {f_x: 0, f_y: 0, v_z: 0, w_x: 0, w_y: 0, m_z: 0, v_x: 0}"}},
+       "8:57: error: axis x has two natural constraints (f_x and v_x): each axis has exactly one",
+       "v_x"},
+      {"duplicate axis (artificial: v_y and f_y)",
+       {{9, "  artificial: {v_x: path-speed, v_y: 0, f_y: 0, f_z: -10, m_x: 0, m_y: 0, w_z: 0}"}},
+       "9:42: error: axis y has two artificial constraints (v_y and f_y): each axis has exactly "
+       "one",
+       "f_y"},
+      {"duplicate key",
+       {{9, "  artificial: {v_x: path-speed, v_y: 0, v_y: 0, f_z: -10, m_x: 0, m_y: 0, w_z: 0}"}},
+       "9:42: error: duplicate key 'v_y' in constraints.artificial",
+       "v_y: 0, f_z"},
+      {"both constraints on one quantity",
+       {{9, "  artificial: {v_x: path-speed, v_y: 0, v_z: 0, m_x: 0, m_y: 0, w_z: 0}"}},
+       "9:42: error: both constraints of axis z are on v_z (natural v_z = 0, artificial v_z: 0): "
+       "the artificial constraint must be on f_z",
+       "v_z"},
+      {"motion reference contradicting the plane (v_z = 0.01)",
+       {{9, "  artificial: {v_x: path-speed, v_y: 0, v_z: 0.01, m_x: 0, m_y: 0, w_z: 0}"}},
+       "9:42: error: motion reference 'v_z: 0.01' contradicts the natural constraint v_z = 0 of "
+       "axis z: the artificial constraint of axis z must be on f_z",
+       "v_z"},
+      {"force reference on a motion axis",
+       {{9, "  artificial: {f_x: 2, v_y: 0, f_z: -10, m_x: 0, m_y: 0, w_z: 0}"}},
+       "9:17: error: force reference 'f_x: 2' contradicts the natural constraint f_x = 0 of axis "
+       "x: the artificial constraint of axis x must be on v_x",
+       "f_x"},
+      {"natural constraint contradicting the contact model (quantity)",
+       {{8, "  natural: {v_x: 0, f_y: 0, v_z: 0, w_x: 0, w_y: 0, m_z: 0}"}},
+       "8:14: error: axis x: natural constraint 'v_x: 0' contradicts contact 'face-on-plane', "
+       "which implies f_x = 0",
+       "v_x"},
+      {"natural constraint contradicting the contact model (value)",
+       {{8, "  natural: {f_x: 0, f_y: 0, v_z: 0.01, w_x: 0, w_y: 0, m_z: 0}"}},
+       "8:38: error: axis z: natural constraint 'v_z: 0.01' contradicts contact 'face-on-plane', "
+       "which implies v_z = 0",
+       "0.01"},
+      {"pulling force on the plane",
+       {{9, "  artificial: {v_x: path-speed, v_y: 0, f_z: 5, m_x: 0, m_y: 0, w_z: 0}"}},
+       "9:47: error: f_z reference '5' reaches 5 N > 0, which would pull on the plane: a plane "
+       "contact can only push (f_z ≤ 0; f_z < 0 presses along −z onto the plane)",
+       "5,"},
+      {"pulling force reached by a ramp",
+       {{9,
+         "  artificial: {v_x: path-speed, v_y: 0, f_z: {ramp: {from: -10, to: 2, duration: 1}}, "
+         "m_x: 0, m_y: 0, w_z: 0}"}},
+       "9:47: error: f_z reference '{ramp: …}' reaches 2 N > 0, which would pull on the plane: a "
+       "plane contact can only push (f_z ≤ 0; f_z < 0 presses along −z onto the plane)",
+       "{ramp"},
+      {"non-orthonormal frame (not a unit vector)",
+       {{4, "task_frame: {origin: tool, z: plane-normal, x: [1, 1, 0]}"}},
+       "4:50: error: task_frame x [1, 1, 0] is not a unit vector (norm 1.41421356237): the task "
+       "frame must be orthonormal",
+       "[1, 1, 0]"},
+      {"non-orthonormal frame (axes not orthogonal)",
+       {{4, "task_frame: {origin: tool, x: [1, 0, 0], z: [0.6, 0, 0.8]}"}},
+       "4:46: error: task_frame x and z are not orthogonal (x·z = 0.6): the task frame must be "
+       "orthonormal",
+       "[0.6"},
+      {"left-handed frame",
+       {{4, "task_frame: {origin: tool, x: world-x, y: world-y, z: -world-z}"}},
+       "4:52: error: task_frame x, y, z are left-handed (x × y = −z): the task frame must be "
+       "right-handed",
+       "-world-z"},
+      {"frame with one axis only",
+       {{4, "task_frame: {origin: tool, z: plane-normal}"}},
+       "4:13: error: task_frame needs two of its axes x, y, z (the third completes a right-handed "
+       "frame) or rpy; it gives only one",
+       "{origin"},
+      {"plane contact with a tilted task frame",
+       {{4, "task_frame: {origin: tool, rpy: [0.3, 0, 0]}"}},
+       "4:13: error: contact 'face-on-plane' needs the task frame's z axis on the plane normal "
+       "(z: plane-normal); this frame has z = [0, -0.295520206661, 0.955336489126]",
+       "{origin"},
+      {"unknown key in a nested map",
+       {{5, "contact: {type: face-on-plane, friction: 0, stiffness: 1e6}"}},
+       "5:45: error: unknown key 'stiffness' in contact (allowed: type, friction)",
+       "stiffness"},
+      {"unknown contact type",
+       {{5, "contact: {type: face-on-face}"}},
+       "5:17: error: contact type 'face-on-face' is not one of: face-on-plane, point-on-plane, "
+       "peg-in-hole, revolute-crank, free",
+       "face-on-face"},
+      {"unknown quantity",
+       {{9, "  artificial: {v_x: path-speed, v_y: 0, f_z: -10, m_x: 0, m_y: 0, w_q: 0}"}},
+       "9:66: error: unknown quantity 'w_q' in constraints.artificial artificial constraints "
+       "(expected v_x v_y v_z w_x w_y w_z or f_x f_y f_z m_x m_y m_z)",
+       "w_q"},
+      {"wrong type (a list where a number goes)",
+       {{9, "  artificial: {v_x: path-speed, v_y: [0], f_z: -10, m_x: 0, m_y: 0, w_z: 0}"}},
+       "9:40: error: reference of v_y must be a number, path-speed, or one of {ramp: …}, "
+       "{trapezoid: …}, {sinusoid: …}, {piecewise: […]}",
+       "[0]"},
+      {"wrong type (text where a number goes)",
+       {{10, "sim: {dt: fast, duration: 10}"}},
+       "10:11: error: sim dt must be a number, not 'fast'",
+       "fast"},
+      {"non-finite number",
+       {{9, "  artificial: {v_x: path-speed, v_y: 0, f_z: .nan, m_x: 0, m_y: 0, w_z: 0}"}},
+       "9:47: error: reference of f_z must be finite",
+       ".nan"},
+      {"impossible value (negative mass)",
+       {{11, "scene: {payload: {mass: -0.8}}"}},
+       "11:25: error: payload mass must be positive",
+       "-0.8"},
+      {"zero-length path",
+       {{6, "path: {type: line, points: [[0.4, 0.1], [0.4, 0.1]], speed: 0.05}"}},
+       "6:41: error: path points 0 and 1 coincide: the path would have a zero-length segment",
+       "[0.4, 0.1]]"},
+      {"zero-sweep arc",
+       {{6, "path: {type: arc, center: [0.4, 0], radius: 0.1, sweep: 0, speed: 0.05}"}},
+       "6:58: error: path sweep must not be zero: the path would have zero length",
+       "0, speed"},
+      {"blend radius that does not fit",
+       {{6,
+         "path: {type: polyline, points: [[0.4, 0], [0.42, 0], [0.42, 0.2]], blend: 0.05, "
+         "speed: 0.05}"}},
+       "6:73: error: path: blend radius 0.050000 does not fit between points 0 and 1",
+       "0.05,"},
+      {"path-speed on a force axis",
+       {{9, "  artificial: {v_x: path-speed, v_y: 0, f_z: path-speed, m_x: 0, m_y: 0, w_z: 0}"}},
+       "9:47: error: path-speed is a speed along the path (m/s): it can be the reference of v_x, "
+       "v_y or v_z, not of f_z",
+       "path-speed, m_x"},
+      {"path-tangent without a path",
+       {{6, ""}, {9, "  artificial: {v_x: 0.01, v_y: 0, f_z: -10, m_x: 0, m_y: 0, w_z: 0}"}},
+       "4:63: error: task_frame x: path-tangent needs a path: section",
+       "path-tangent"},
+      {"phase with no completion condition",
+       {{11, "phases:"}, {12, "  - {name: slide}"}},
+       "12:12: error: phase 'slide' has no completion condition (until: {time: …}, {path: end}, "
+       "{f_z: {below: …}}, any/all)",
+       "slide"},
+      {"two conditions in one until",
+       {{11, "phases:"}, {12, "  - {name: slide, until: {time: 2, path: end}}"}},
+       "12:26: error: a completion condition is a map with one key: time, path, any, all, or a "
+       "quantity (v_x … m_z); combine several with any: or all:",
+       "{time"},
+      {"unknown completion condition",
+       {{11, "phases:"}, {12, "  - {name: slide, until: {distance: 0.2}}"}},
+       "12:27: error: unknown completion condition 'distance' (expected time, path, any, all, or "
+       "a quantity v_x … m_z)",
+       "distance"},
+      {"force reference in a free-space phase",
+       {{11, "phases:"},
+        {12, "  - {name: up, in_contact: false, artificial: {f_z: -1}, until: {time: 1}}"}},
+       "12:50: error: force reference 'f_z: -1' in phase 'up', which has no contact (in_contact: "
+       "false): a phase in free space gives motion references only (v_z)",
+       "f_z"},
+      {"free-space phase keeping a force axis",
+       {{11, "phases:"},
+        {12, "  - {name: up, in_contact: false, artificial: {v_z: 0.01}, until: {time: 1}}"}},
+       "12:45: error: phase 'up' has no contact (in_contact: false), but axis rx keeps the task's "
+       "force reference m_x: write a motion reference w_x for it",
+       "{v_z"},
+      {"duplicate phase name",
+       {{11, "phases:"},
+        {12, "  - {name: a, until: {time: 1}}"},
+        {13, "  - {name: a, until: {time: 1}}"}},
+       "13:12: error: duplicate phase name 'a'",
+       "a,"},
+      {"expectation on an unknown quantity",
+       {{11, "expect: {f_w: {rms: 0.5}}"}},
+       "11:10: error: expectation on unknown quantity 'f_w' (expected v_x … w_z, f_x … m_z, "
+       "path_error, tilt, contact_moment, cop_margin)",
+       "f_w"},
+      {"expectation on an unknown phase",
+       {{11, "expect: {f_z: {rms: 0.5, phase: slid}}"}},
+       "11:33: error: expectation on f_z names unknown phase 'slid' (phases: main)",
+       "slid"},
+      {"expectation without a bound",
+       {{11, "expect: {f_z: {phase: main}}"}},
+       "11:15: error: expectation on f_z needs rms or max",
+       "{phase"},
+      {"trapezoid too short",
+       {{9,
+         "  artificial: {v_x: {trapezoid: {to: 0.05, accel: 0.1, duration: 0.5}}, v_y: 0, "
+         "f_z: -10, m_x: 0, m_y: 0, w_z: 0}"}},
+       "9:63: error: trapezoid duration 0.5 s is too short to reach 0.05 and come back with accel "
+       "0.1 (needs 1 s)",
+       "0.5}"},
+      {"piecewise times not increasing",
+       {{9,
+         "  artificial: {v_x: path-speed, v_y: 0, f_z: {piecewise: [{at: 0, value: -10}, "
+         "{at: 0, value: -20}]}, m_x: 0, m_y: 0, w_z: 0}"}},
+       "9:84: error: piecewise reference times must increase (0 after 0)",
+       "0, value: -20"},
+      {"sim too short for the phases",
+       {{10, "sim: {dt: 0.001, duration: 2}"}},
+       "10:6: error: sim duration 2 s is shorter than the phases' nominal duration 4 s",
+       "{dt"},
+      {"friction disagreeing with the scene",
+       {{5, "contact: {type: face-on-plane, friction: 0.3}"},
+        {11, "scene: {plane: {friction: 0}}"}},
+       "5:42: error: contact friction 0.3 differs from scene.plane.friction 0",
+       "0.3"},
+      {"missing robot", {{3, ""}}, "1:1: error: missing 'robot' in the task", ""},
+  };
+  for (const Case& c : cases) {
+    INFO(c.what);
+    const std::string text = edited(c.edit);
+    std::string expected = c.expected;
+    if (!c.token.empty()) {
+      const size_t colon = expected.find(':');
+      const int line = std::stoi(expected.substr(0, colon));
+      std::istringstream in(text);
+      std::string l;
+      for (int k = 0; k < line; ++k) std::getline(in, l);
+      const size_t col = l.find(c.token);
+      REQUIRE(col != std::string::npos);
+      const size_t colon2 = expected.find(':', colon + 1);
+      expected = std::to_string(line) + ":" + std::to_string(col + 1) + expected.substr(colon2);
+    }
+    CHECK(errorOf(text) == expected);
+  }
+  CHECK(cases.size() >= 30);
+}
+
+TEST_CASE("Friction on the plane: tangential natural constraints must be written by hand") {
+  // With friction the contact no longer implies f_x = f_y = m_z = 0 (naturalConstraintsOf);
+  // the file must then say what it treats as natural.
+  const std::string text = edited({{5, "contact: {type: face-on-plane, friction: 0.3}"},
+                                   {8, "  natural: {v_z: 0, w_x: 0, w_y: 0}"}});
+  CHECK(
+      errorOf(text) ==
+      "8:12: error: axis x has no natural constraint: write v_x or f_x under "
+      "constraints.natural (contact 'face-on-plane' with friction 0.3 implies none on this axis)");
+}
