@@ -9,12 +9,14 @@
 namespace taskframe::app {
 
 int checkHybrid(const yaml::Reader& reader);  // check_hybrid.cpp
+int runHybridTask(const yaml::Reader& reader, const RunOptions& options);  // run_hybrid.cpp
 
 int runKinematic(const yaml::Reader& reader, const RunOptions& options);  // run_kinematic.cpp
 int checkKinematic(const yaml::Reader& reader);
 
 int runTimeScaling(const yaml::Reader& reader, const RunOptions& options);  // run_time_scaling.cpp
 int checkTimeScaling(const yaml::Reader& reader);
+
 int runRegulation(const yaml::Reader& reader, const RunOptions& options);  // run_regulation.cpp
 int checkRegulation(const yaml::Reader& reader);
 
@@ -30,8 +32,8 @@ struct TaskKind {
 constexpr TaskKind kTaskKinds[] = {
     {"time-scaling", runTimeScaling, checkTimeScaling},
     {"kinematic", runKinematic, checkKinematic},
+    {"hybrid", runHybridTask, checkHybrid},
     {"regulation", runRegulation, checkRegulation},
-    {"hybrid", nullptr, checkHybrid},  // runner: issue 4 (the hybrid engineer)
     {nullptr, nullptr, nullptr},
 };
 
@@ -51,13 +53,7 @@ const TaskKind& findKind(const yaml::Reader& reader) {
 
 int runCommand(const RunOptions& options) {
   const yaml::Reader reader = yaml::Reader::load(options.file);
-  const TaskKind& kind = findKind(reader);
-  if (!kind.run) {
-    std::cerr << reader.path().string() << ": error: task kind '" << kind.name
-              << "' has no runner yet (taskframe check validates it)\n";
-    return kExitRunFailed;
-  }
-  return runWithReport(reader, options, kind.run);
+  return runWithReport(reader, options, findKind(reader).run);
 }
 
 int checkCommand(const std::filesystem::path& file) {
