@@ -4,17 +4,21 @@ include(Catch)
 
 add_library(taskframe_test_main OBJECT test_main.cpp)
 target_link_libraries(taskframe_test_main PUBLIC Catch2::Catch2)
+# tests/support/: helpers every test program links (the allocation counter).
+add_library(taskframe_test_support OBJECT support/allocation_counter.cpp)
+target_include_directories(taskframe_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 # One test program per folder of tests/, mirroring the source tree; every Catch2 test case is
 # registered with CTest on its own.
 set(TASKFRAME_SOURCE_DIR ${PROJECT_SOURCE_DIR})
 file(GLOB test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${test_dirs})
-  if(IS_DIRECTORY ${dir})
-    get_filename_component(name ${dir} NAME)
+  get_filename_component(name ${dir} NAME)
+  if(IS_DIRECTORY ${dir} AND NOT name STREQUAL "support")
     file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${dir}/*.cpp)
     if(sources)
-      add_executable(test_${name} ${sources} $<TARGET_OBJECTS:taskframe_test_main>)
+      add_executable(test_${name} ${sources} $<TARGET_OBJECTS:taskframe_test_main>
+                                     $<TARGET_OBJECTS:taskframe_test_support>)
       target_link_libraries(test_${name} PRIVATE taskframe_sim Catch2::Catch2 ${orocos_kdl_LIBRARIES})
       target_include_directories(test_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${orocos_kdl_INCLUDE_DIRS})
       target_compile_definitions(test_${name} PRIVATE

@@ -1,105 +1,31 @@
-// No heap allocation in the hot calls once the Workspace exists (issue 2). Eigen's
-// EIGEN_RUNTIME_NO_MALLOC would only check code compiled with it (not the library), so this
-// program counts every allocation itself: it replaces the global operator new/delete and, on
-// glibc without AddressSanitizer, malloc/calloc/realloc too (Eigen allocates with malloc, not new).
-// Under ASan the malloc family belongs to the sanitizer and only operator new is counted.
+// No heap allocation in the hot calls once the Workspace exists (issue 2), counted by
+// tests/support/allocation_counter (operator new and, outside ASan, Eigen's malloc).
 #include <catch2/catch.hpp>
-#include <cstdlib>
-#include <new>
 
 #include "dynamics/test_robots.hpp"
+#include "support/allocation_counter.hpp"
 #include "taskframe/dynamics/crba.hpp"
 #include "taskframe/dynamics/dynamics.hpp"
 #include "taskframe/dynamics/rnea.hpp"
 #include "taskframe/kinematics/forward_kinematics.hpp"
 #include "taskframe/kinematics/jacobian.hpp"
 
-#if defined(__SANITIZE_ADDRESS__)
-#define TASKFRAME_COUNT_MALLOC 0
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define TASKFRAME_COUNT_MALLOC 0
-#endif
-#endif
-#if !defined(TASKFRAME_COUNT_MALLOC) && defined(__GLIBC__)
-#define TASKFRAME_COUNT_MALLOC 1
-#endif
-#ifndef TASKFRAME_COUNT_MALLOC
-#define TASKFRAME_COUNT_MALLOC 0
-#endif
-
 namespace {
-// Plain ints: the counters must not allocate, and the tests are single-threaded.
-long g_allocations = 0;
-}  // namespace
-
-#if TASKFRAME_COUNT_MALLOC
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t count, std::size_t size);
-void* __libc_realloc(void* pointer, std::size_t size);
-void* malloc(std::size_t size) {
-  ++g_allocations;
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t count, std::size_t size) {
-  ++g_allocations;
-  return __libc_calloc(count, size);
-}
-void* realloc(void* pointer, std::size_t size) {
-  ++g_allocations;
-  return __libc_realloc(pointer, size);
-}
-}
-#endif
-
-void* operator new(std::size_t size) {
-#if !TASKFRAME_COUNT_MALLOC
-  ++g_allocations;
-#endif
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-#if !TASKFRAME_COUNT_MALLOC
-  ++g_allocations;
-#endif
-  return std::malloc(size == 0 ? 1 : size);
-}
-void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept {
-  return operator new(size, tag);
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-
-namespace {
-
 using namespace taskframe;
-
-/// Number of heap allocations made by `call`.
-template <typename Call>
-long allocationsIn(Call&& call) {
-  const long before = g_allocations;
-  call();
-  return g_allocations - before;
-}
-
+using test::allocationsIn;
 }  // namespace
 
 TEST_CASE("the counter sees allocations (Eigen's malloc and operator new)", "[dynamics][alloc]") {
   // Without this the test below could pass because nothing is counted.
   // Explicit ::operator new calls (unlike new-expressions) may not be elided by the compiler.
   CHECK(allocationsIn([] { ::operator delete(::operator new(16)); }) == 1);
-#if TASKFRAME_COUNT_MALLOC
-  CHECK(allocationsIn([] {
-          Eigen::VectorXd v(100);
-          v.setZero();
-          REQUIRE(v.sum() == 0);
-        }) == 1);
-#endif
+  if (test::countsMalloc()) {
+    CHECK(allocationsIn([] {
+            Eigen::VectorXd v(100);
+            v.setZero();
+            REQUIRE(v.sum() == 0);
+          }) == 1);
+  }
 }
 
 TEST_CASE("kinematics and dynamics allocate nothing once the workspace exists",

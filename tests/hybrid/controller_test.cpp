@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "hybrid_fixture.hpp"
+#include "support/allocation_counter.hpp"
 #include "taskframe/control/hybrid_controller.hpp"
 #include "taskframe/dynamics/dynamics.hpp"
 #include "taskframe/kinematics/jacobian.hpp"
@@ -84,4 +85,31 @@ TEST_CASE("a free payload's predicted reading maps to zero contact wrench; σ_mi
   const Eigen::MatrixXd J = kinematics::pointJacobian(c.model(), ws, q, 5, p_link);
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
   CHECK(c.state().sigma_min == Approx(svd.singularValues()[5]).epsilon(1e-6));
+}
+
+TEST_CASE("the hybrid controller's step allocates nothing (decoupled and Raibert–Craig)") {
+  // STYLE.md: no allocation in the control loop; counted by tests/support/allocation_counter.
+  const task::HybridTask task = hybrid_test::taskWithPath("");
+  for (const auto law :
+       {task::ControllerSettings::Law::kDecoupled, task::ControllerSettings::Law::kRaibertCraig}) {
+    task::ControllerSettings gains = task.settings.controller;
+    gains.law = law;
+    control::HybridController c(task.robot, Eigen::Isometry3d::Identity(), payloadOf(task), gains,
+                                task.task_frame, &*task.path, 0.001);
+    const Eigen::VectorXd q = someQ();
+    Eigen::VectorXd qd(6);
+    qd << 0.1, -0.2, 0.15, 0.05, -0.1, 0.2;
+    control::AxisCommand command;
+    command.force = {false, false, true, true, true, false};
+    command.wrench_ref << 0, 0, -10, 0, 0, 0;
+    command.follow_path = true;
+    control::Vector6d sensor = control::Vector6d::Zero();
+    sensor(2) = 5;
+    c.reset(q, qd, sensor);
+    double sink = 0;
+    CHECK(test::allocationsIn([&] {
+            for (int i = 0; i < 100; ++i) sink += c.step(q, qd, sensor, command)(0);
+          }) == 0);
+    CHECK(std::isfinite(sink));
+  }
 }

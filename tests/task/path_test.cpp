@@ -7,7 +7,7 @@
 #include <numbers>
 #include <random>
 
-#include "alloc_counter.hpp"
+#include "support/allocation_counter.hpp"
 
 using Eigen::Vector2d;
 using taskframe::task::Path;
