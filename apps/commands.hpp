@@ -1,5 +1,5 @@
 #pragma once
-/// @file The `taskframe` subcommands (DESIGN.md, "Command line"). Each lives in its own file.
+/// @file The `taskframe` subcommands (docs/design.md, "Command line"). Each lives in its own file.
 
 #include <filesystem>
 #include <string>
@@ -22,7 +22,7 @@ struct RunOptions {
   std::filesystem::path out_dir;  ///< empty: out/<name>/
   bool json = false;              ///< print the summary on stdout, nothing else
   bool quiet = false;
-  bool no_report = false;         ///< skip DIR/report.html (report.hpp)
+  bool no_report = false;  ///< skip DIR/report.html (report.hpp)
 };
 
 /// Where a run writes: the --out folder, or out/<name>/; created.
@@ -38,8 +38,8 @@ using Checker = int (*)(const yaml::Reader& reader);
 
 int runCommand(const RunOptions& options);
 int checkCommand(const std::filesystem::path& file);
-int dynamicsCommand(const std::filesystem::path& robot, const std::string& q,
-                    const std::string& qd, bool json);
+int dynamicsCommand(const std::filesystem::path& robot, const std::string& q, const std::string& qd,
+                    bool json);
 /// `taskframe schema [KIND] [--out DIR]` (apps/schema_command.cpp).
 int schemaCommand(const std::string& kind, const std::filesystem::path& out_dir);
 

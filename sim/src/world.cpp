@@ -46,7 +46,7 @@ World::~World() {
 }
 
 void World::step() {
-  // maxSubSteps = 0: one internal step of exactly dt, no interpolation (BULLET-NOTES.md).
+  // maxSubSteps = 0: one internal step of exactly dt, no interpolation (docs/bullet-notes.md).
   world_->stepSimulation(options_.dt, 0, options_.dt);
   ++steps_;
 }

@@ -215,7 +215,7 @@ const Vector6d& HybridController::step(const Eigen::VectorXd& q, const Eigen::Ve
   state_.wrench_task_raw.noalias() = A.transpose() * wrench_world;
   state_.wrench_task.noalias() = A.transpose() * wrench_filtered_;
 
-  // Motion errors e_T (CONTROL.md step 1).
+  // Motion errors e_T (docs/control-reference.md step 1).
   const Eigen::Vector3d p_o = state_.T_world_task.translation();
   Eigen::Vector3d d_lin = R_wt.transpose() * (p_desired_ - p_o);
   const Eigen::Matrix3d& R = state_.T_world_payload.linear();
@@ -246,7 +246,8 @@ const Vector6d& HybridController::step(const Eigen::VectorXd& q, const Eigen::Ve
   p_desired_ = p_o + R_wt * d_lin + R_wt * v_desired_task * dt_;
   R_desired_ = expSo3(R_wt * w_desired_task * dt_) * R_desired_;
 
-  // Force axes: F* = F_d + K_P (F_d − F̂) + K_I ∫ (F_d − F̂) dt, clamped integral (CONTROL.md 3).
+  // Force axes: F* = F_d + K_P (F_d − F̂) + K_I ∫ (F_d − F̂) dt, clamped integral
+  // (docs/control-reference.md 3).
   Vector6d& F_star = state_.wrench_command;
   for (int i = 0; i < 6; ++i) {
     if (!command.force[i]) {
@@ -270,7 +271,8 @@ const Vector6d& HybridController::step(const Eigen::VectorXd& q, const Eigen::Ve
   }
 
   if (gains_.law == task::ControllerSettings::Law::kDecoupled) {
-    // q̈* = J_o⁻¹ (A a_T + Ȧ V_T − J̇_o q̇), Ȧ = A blockdiag([ω_T]×, [ω_T]×) (CONTROL.md 2).
+    // q̈* = J_o⁻¹ (A a_T + Ȧ V_T − J̇_o q̇), Ȧ = A blockdiag([ω_T]×, [ω_T]×)
+    // (docs/control-reference.md 2).
     Eigen::Vector3d w_frame = Eigen::Vector3d::Zero();
     if (task_frame_.moves_with_path && path_) {
       const double k = state_.path_point.curvature;
@@ -312,7 +314,7 @@ const Vector6d& HybridController::step(const Eigen::VectorXd& q, const Eigen::Ve
     } else {
       qdd_ = lu_.solve(b);
     }
-    // τ = M q̈* + n + J_oᵀ A F* (CONTROL.md 4).
+    // τ = M q̈* + n + J_oᵀ A F* (docs/control-reference.md 4).
     tau_.noalias() = M_ * qdd_;
     tau_ += n_;
     tau_.noalias() += J_.transpose() * (A * F_star);

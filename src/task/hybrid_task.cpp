@@ -4,7 +4,8 @@ namespace taskframe::task {
 
 Eigen::Matrix3d TaskFrameSpec::rotationAt(const PathPoint& point) const {
   if (!moves_with_path) return R_world_task;
-  // x_T = path tangent (horizontal), z_T = +z_W, y_T = z_T × x_T (CONTROL.md, "Frames").
+  // x_T = path tangent (horizontal), z_T = +z_W, y_T = z_T × x_T (docs/control-reference.md,
+  // "Frames").
   Eigen::Matrix3d R;
   R.col(0) << point.tangent.x(), point.tangent.y(), 0;
   R.col(2) << 0, 0, 1;

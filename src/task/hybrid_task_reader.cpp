@@ -1,4 +1,4 @@
-// readHybridTask: YAML → validated HybridTask (DESIGN.md "Task files", issue 3). Every rule of
+// readHybridTask: YAML → validated HybridTask (docs/design.md "Task files", issue 3). Every rule of
 // the task frame formalism that can be checked before anything moves is checked here, each
 // with an error at the node that breaks it.
 #include <cmath>

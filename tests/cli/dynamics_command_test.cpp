@@ -1,4 +1,4 @@
-// `taskframe dynamics ROBOT --q Q [--qd QD] [--json]` (DESIGN.md, "Command line"), run as a
+// `taskframe dynamics ROBOT --q Q [--qd QD] [--json]` (docs/design.md, "Command line"), run as a
 // process. Expected numbers come from the library (itself checked against the exam and KDL in
 // tests/dynamics/); here the contract is checked: exit codes, messages, JSON keys and shapes.
 #include <sys/wait.h>

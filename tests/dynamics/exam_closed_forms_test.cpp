@@ -1,4 +1,4 @@
-// The exam's closed forms (Robotics 2, 15 July 2020; ../shared/seed/): Exercise 1's inertia
+// The exam's closed forms (Robotics 2, 15 July 2020): Exercise 1's inertia
 // matrix of the rail-3r robot in absolute coordinates, Exercise 5's M, c, g, J, J̇ of the 2R arm,
 // and Exercise 4's gravity torques. Every expected value below is the exam's expression,
 // evaluated here; docs/exam-errata.md lists the two misprints it corrects.

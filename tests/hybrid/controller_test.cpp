@@ -88,7 +88,7 @@ TEST_CASE("a free payload's predicted reading maps to zero contact wrench; σ_mi
 }
 
 TEST_CASE("the hybrid controller's step allocates nothing (decoupled and Raibert–Craig)") {
-  // STYLE.md: no allocation in the control loop; counted by tests/support/allocation_counter.
+  // docs/style.md: no allocation in the control loop; counted by tests/support/allocation_counter.
   const task::HybridTask task = hybrid_test::taskWithPath("");
   for (const auto law :
        {task::ControllerSettings::Law::kDecoupled, task::ControllerSettings::Law::kRaibertCraig}) {

@@ -51,7 +51,7 @@ TEST_CASE("slide through a corner meets the issue's targets on the physics groun
   CHECK(ev.contact_lost_time == 0);
   CHECK(ev.points_min >= 3);
   // Natural constraints hold in the physics: a frictionless plane transmits no tangential force
-  // (Bullet: ≈ 1e-9 N, BULLET-NOTES.md); the face cannot move along or turn about the normal's
+  // (Bullet: ≈ 1e-9 N, docs/bullet-notes.md); the face cannot move along or turn about the normal's
   // perpendiculars beyond solver compliance.
   CHECK(nat("f_x").max_error <= 1e-6);
   CHECK(nat("f_y").max_error <= 1e-6);

@@ -1,5 +1,5 @@
-// The control loop allocates nothing (STYLE.md, issue 7): RegulationController::torque for every
-// law and hold mode, and the RobotBody calls the loop makes, counted by
+// The control loop allocates nothing (docs/style.md, issue 7): RegulationController::torque for
+// every law and hold mode, and the RobotBody calls the loop makes, counted by
 // tests/support/allocation_counter (operator new and, outside ASan, Eigen's malloc).
 #include <catch2/catch.hpp>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Counts heap allocations in a test program, for the "allocates nothing" checks (STYLE.md).
+// Counts heap allocations in a test program, for the "allocates nothing" checks (docs/style.md).
 // Every test program links tests/support/allocation_counter.cpp, which replaces the global
 // operator new/delete and, on glibc without AddressSanitizer, malloc/calloc/realloc too: Eigen
 // allocates with malloc, not new. (Eigen's EIGEN_RUNTIME_NO_MALLOC would only check code compiled

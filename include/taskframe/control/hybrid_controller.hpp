@@ -1,6 +1,7 @@
 #pragma once
-/// @file The hybrid force/motion controller in the task frame (docs/hybrid-control.md; CONTROL.md;
-/// Khatib 1987; Raibert–Craig 1981; De Luca, Robotics 2, "Hybrid force/velocity control").
+/// @file The hybrid force/motion controller in the task frame (docs/hybrid-control.md;
+/// docs/control-reference.md; Khatib 1987; Raibert–Craig 1981; De Luca, Robotics 2, "Hybrid
+/// force/velocity control").
 ///
 /// Frames: W world (the model is placed so its base frame is W), T task frame with origin o_T at
 /// the payload's base centre. Twists [v; ω] are the payload's absolute twist at o_T, wrenches
@@ -99,7 +100,8 @@ class HybridController {
   long dlsSteps() const { return dls_steps_; }
 
   /// The contact wrench at o_T in W ([f; m], what the payload applies to the environment) from a
-  /// sensor reading and the payload's motion (Newton–Euler on the payload; CONTROL.md).
+  /// sensor reading and the payload's motion (Newton–Euler on the payload;
+  /// docs/control-reference.md).
   Vector6d contactWrenchWorld(const Vector6d& sensor_tool, const Vector6d& accel_world_o) const;
   /// The reading of a free payload (no contact) for the current pose and motion.
   Vector6d freeSensorReading(const Vector6d& accel_world_o) const;

@@ -1,5 +1,5 @@
 #pragma once
-/// @file Reads a robot file (DESIGN.md, "Robot files"): `links:` or `dh:` form.
+/// @file Reads a robot file (docs/design.md, "Robot files"): `links:` or `dh:` form.
 
 #include <filesystem>
 

@@ -1,6 +1,6 @@
 #pragma once
 /// @file Fixed-size types for rigid-body quantities. Twist order is [v; ω] (linear first), wrench
-/// order is [f; μ] (force first), both as 6-vectors; see docs and DESIGN.md.
+/// order is [f; μ] (force first), both as 6-vectors; see docs and docs/design.md.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -1,6 +1,6 @@
 #pragma once
-/// @file The six task-frame axes and the two kinds of quantity on each (DESIGN.md: twist [v; ω],
-/// wrench [f; μ]; names in files `v_x v_y v_z w_x w_y w_z` and `f_x f_y f_z m_x m_y m_z`).
+/// @file The six task-frame axes and the two kinds of quantity on each (docs/design.md: twist [v;
+/// ω], wrench [f; μ]; names in files `v_x v_y v_z w_x w_y w_z` and `f_x f_y f_z m_x m_y m_z`).
 
 #include <array>
 #include <optional>

@@ -1,6 +1,6 @@
 #pragma once
 /// @file The `scene:`, `controller:`, `sensor:` and `sim:` sections of a `kind: hybrid` task
-/// (DESIGN.md, "Task files"; issue 4). Plain validated structs, read by readHybridSettings.
+/// (docs/design.md, "Task files"; issue 4). Plain validated structs, read by readHybridSettings.
 ///
 /// Ownership: the spec engineer wrote this file and src/task/hybrid_settings_reader.cpp; the
 /// hybrid engineer (issue 4) may add fields and keys here and in that reader. When you add a
@@ -38,10 +38,12 @@ struct SceneSettings {
   Payload payload;
 };
 
-/// `controller:` — gains of the hybrid law (CONTROL.md). Axis order [x y z rx ry rz], task frame.
+/// `controller:` — gains of the hybrid law (docs/control-reference.md). Axis order [x y z rx ry
+/// rz], task frame.
 struct ControllerSettings {
   enum class Law {
-    kDecoupled,  ///< dynamically decoupled (inverse dynamics in the task frame), CONTROL.md 1–4
+    kDecoupled,     ///< dynamically decoupled (inverse dynamics in the task frame),
+                    ///< docs/control-reference.md 1–4
     kRaibertCraig,  ///< τ = J_oᵀ A (S_v K (x_d − x) + S_f F*) + g(q), no decoupling
   };
   Law law = Law::kDecoupled;

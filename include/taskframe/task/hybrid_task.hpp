@@ -1,12 +1,12 @@
 #pragma once
-/// @file A validated `kind: hybrid` task (DESIGN.md, "Task files"; issue 3): task frame, natural
-/// and artificial constraints per axis, the derived selection matrices, the path, phases with
-/// completion conditions, expectations, and the scene/controller/sensor/sim settings. Plain
+/// @file A validated `kind: hybrid` task (docs/design.md, "Task files"; issue 3): task frame,
+/// natural and artificial constraints per axis, the derived selection matrices, the path, phases
+/// with completion conditions, expectations, and the scene/controller/sensor/sim settings. Plain
 /// structs: everything here has been checked by readHybridTask, nothing downstream sees YAML.
 ///
 /// Frames: W world (= robot base), T task frame. Axis order [x y z rx ry rz] of T; twists
 /// [v; ω] are the payload's absolute twist at o_T, wrenches [f; m] what the payload applies to
-/// the environment at o_T, both in T's coordinates (CONTROL.md).
+/// the environment at o_T, both in T's coordinates (docs/control-reference.md).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

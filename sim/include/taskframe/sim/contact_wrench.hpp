@@ -1,6 +1,7 @@
 #pragma once
 /// @file Ground truth of the payload's base contact, read from Bullet's contact manifolds after a
-/// step (BULLET-NOTES.md, "Contact wrench"). For evaluation only: the controller never sees it.
+/// step (docs/bullet-notes.md, "Contact wrench"). For evaluation only: the controller never sees
+/// it.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -8,7 +9,8 @@
 namespace taskframe::sim {
 
 /// The contact of the payload with the environment during the last step. Wrenches are what the
-/// payload applies to the environment (DESIGN.md), world axes; moments about the base centre o.
+/// payload applies to the environment (docs/design.md), world axes; moments about the base centre
+/// o.
 struct ContactWrench {
   Eigen::Vector3d force_world = Eigen::Vector3d::Zero();   ///< N
   Eigen::Vector3d moment_world = Eigen::Vector3d::Zero();  ///< N·m, about o (pre-step pose)

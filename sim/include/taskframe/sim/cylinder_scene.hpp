@@ -2,7 +2,7 @@
 /// @file The scene of the exam's Exercise 3 in Bullet: a plane (friction 0 by default) at the
 /// task's height and the payload cylinder as a separate rigid body welded to the robot's flange
 /// with a btMultiBodyFixedConstraint, whose impulses are an exact wrist force/torque sensor
-/// (BULLET-NOTES.md, "Force/torque sensing"). The flange–payload pair is filtered out of the
+/// (docs/bullet-notes.md, "Force/torque sensing"). The flange–payload pair is filtered out of the
 /// collision pipeline with group/mask bits.
 ///
 /// The base contact: a ring of small spheres at the base rim (the notes' measured quiet option:

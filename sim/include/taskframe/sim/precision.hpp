@@ -1,6 +1,6 @@
 #pragma once
 /// @file Checks that the Bullet library linked in is the double-precision build the headers
-/// were compiled for (BULLET-NOTES.md: a mismatch gives garbage or a crash, not an error).
+/// were compiled for (docs/bullet-notes.md: a mismatch gives garbage or a crash, not an error).
 
 #include <string>
 

@@ -88,7 +88,7 @@ class ReplayRecorder {
   /// The task frame in the world, in the current frame.
   void setTaskFrame(const Eigen::Isometry3d& T_world_task);
   /// The contact in the current frame: centre of pressure (world, m) and the force (world, N)
-  /// that the payload applies to the environment (DESIGN.md's sign: pushing down is −z). The
+  /// that the payload applies to the environment (docs/design.md's sign: pushing down is −z). The
   /// viewer draws it as an arrow ending at the centre of pressure.
   void setContact(const Eigen::Vector3d& p_world_cop, const Eigen::Vector3d& f_world);
 

@@ -45,7 +45,7 @@ class RobotBody {
   const model::RobotModel& model() const { return robot_; }
 
   /// Sets positions and velocities (robot coordinates q, q̇) and updates the link poses and any
-  /// collider transforms (BULLET-NOTES.md: forwardKinematics +
+  /// collider transforms (docs/bullet-notes.md: forwardKinematics +
   /// updateCollisionObjectWorldTransforms).
   void setState(const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
 

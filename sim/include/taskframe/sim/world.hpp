@@ -1,6 +1,6 @@
 #pragma once
 /// @file The Bullet scene every simulation runs in: a btMultiBodyDynamicsWorld (double precision,
-/// checked at construction) stepped with a fixed step of exactly dt (BULLET-NOTES.md: one
+/// checked at construction) stepped with a fixed step of exactly dt (docs/bullet-notes.md: one
 /// internal substep per `stepSimulation(dt, 0)` call; torques and external forces are applied
 /// during that substep and cleared after it).
 ///
@@ -27,7 +27,7 @@ namespace taskframe::sim {
 
 /// Broadphase collision groups (bit flags) for the scene parts of taskframe tasks. A pair
 /// (a, b) is tested only if (a.group & b.mask) && (b.group & a.mask) (Bullet's
-/// btOverlapFilterCallback default). BULLET-NOTES.md: setIgnoreCollisionCheck does not stop a
+/// btOverlapFilterCallback default). docs/bullet-notes.md: setIgnoreCollisionCheck does not stop a
 /// multibody link from colliding, these bits do.
 enum CollisionGroup : int {
   kGroupRobot = 1 << 0,        ///< robot link colliders
