@@ -8,11 +8,12 @@ option(TASKFRAME_REPORT_PAGE "Bundle the run report page (needs node, npm and th
 set(report_dir ${CMAKE_BINARY_DIR}/report)
 set(report_cpp ${report_dir}/report_template.cpp)
 set(TASKFRAME_REPORT_NODE_MODULES "")
+# The custom commands run in this folder: it must exist before the build (Makefiles cd into it).
+file(MAKE_DIRECTORY ${report_dir})
 if(TASKFRAME_REPORT_PAGE AND TASKFRAME_NODE AND TASKFRAME_NPM)
   file(GLOB report_page_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/report/src/*)
   set(report_stamp ${report_dir}/node_modules/.package-lock.json)
   add_custom_command(OUTPUT ${report_stamp}
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${report_dir}
     COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/report/package.json
             ${PROJECT_SOURCE_DIR}/report/package-lock.json ${report_dir}
     COMMAND ${TASKFRAME_NPM} ci --no-audit --no-fund --loglevel=error
