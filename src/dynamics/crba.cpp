@@ -3,63 +3,50 @@
 #include "taskframe/kinematics/forward_kinematics.hpp"
 
 namespace taskframe::dynamics {
-namespace {
-
-/// Inertia about the origin of a point-like mass distribution: m (|c|² I − c cᵀ).
-Eigen::Matrix3d parallelAxis(double mass, const Eigen::Vector3d& c) {
-  return mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
-}
-
-}  // namespace
 
 const Eigen::MatrixXd& crba(const model::RobotModel& model, model::Workspace& ws,
                             const Eigen::VectorXd& q) {
   kinematics::forwardKinematics(model, ws, q);
   const int n = model.dof();
   Eigen::MatrixXd& H = ws.M_theta;
+  for (int i = 0; i < n; ++i) ws.axis_world[i] = ws.T_world_body[i].linear() * model.bodies[i].axis;
 
+  // Composite-rigid-body algorithm (Walker & Orin 1982; Featherstone, RBDA, §6.2) in world
+  // coordinates: the composite of bodies i..n−1, written as mass m, first moment h = Σ m c and
+  // inertia J about the world origin, is a plain running sum, so no frame changes are needed.
+  double m = 0;
+  Eigen::Vector3d h = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d J = Eigen::Matrix3d::Zero();
   for (int i = n - 1; i >= 0; --i) {
-    // Composite body i: link i plus the composite of i + 1 moved into frame i.
     const model::Inertial& in = model.bodies[i].inertial;
-    double m = in.mass;
-    Eigen::Vector3d c = in.com;
-    Eigen::Matrix3d I = in.inertia;
-    if (i + 1 < n) {
-      const Eigen::Isometry3d& T = ws.T_parent_body[i + 1];
-      const double m_child = ws.composite_mass[i + 1];
-      const Eigen::Vector3d c_child = T * ws.composite_com[i + 1];
-      const double m_total = m + m_child;
-      const Eigen::Vector3d c_total =
-          m_total > 0 ? Eigen::Vector3d((m * c + m_child * c_child) / m_total) : c;
-      I = I + parallelAxis(m, c - c_total) +
-          T.linear() * ws.composite_inertia[i + 1] * T.linear().transpose() +
-          parallelAxis(m_child, c_child - c_total);
-      m = m_total;
-      c = c_total;
-    }
-    ws.composite_mass[i] = m;
-    ws.composite_com[i] = c;
-    ws.composite_inertia[i] = I;
+    const Eigen::Matrix3d& R = ws.T_world_body[i].linear();
+    const Eigen::Vector3d c = ws.T_world_body[i] * in.com;
+    m += in.mass;
+    h += in.mass * c;
+    J.noalias() += R * in.inertia * R.transpose();
+    J += in.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
 
-    // Momentum of the composite under unit motion of joint i, at the origin of frame i
-    // (Featherstone, RBDA, alg. 6.2: F = I_c S), then carried to the ancestors' frames.
-    const Eigen::Vector3d& z = model.bodies[i].axis;
-    Eigen::Vector3d f, mu;
+    // Momentum of the composite under unit motion of joint i: linear f and angular L about the
+    // world origin (for a twist with origin velocity v_O and ω: f = m v_O + ω × h, L = J ω + h ×
+    // v_O).
+    const Eigen::Vector3d& z = ws.axis_world[i];
+    const Eigen::Vector3d& o = ws.T_world_body[i].translation();
+    Eigen::Vector3d f, L;
     if (model.bodies[i].type == model::JointType::kRevolute) {
-      f = m * z.cross(c);
-      mu = I * z + c.cross(f);
+      const Eigen::Vector3d v_origin = o.cross(z);  // velocity of the point at the world origin
+      f = m * v_origin + z.cross(h);
+      L = J * z + h.cross(v_origin);
     } else {
       f = m * z;
-      mu = c.cross(f);
+      L = h.cross(z);
     }
+    // M_ji: the generalized force on joint j ≤ i, the moment about o_j (revolute) or the force
+    // (prismatic) along z_j.
     for (int j = i; j >= 0; --j) {
-      if (j < i) {
-        const Eigen::Isometry3d& T = ws.T_parent_body[j + 1];
-        f = T.linear() * f;
-        mu = T.linear() * mu + T.translation().cross(f);
-      }
-      const Eigen::Vector3d& zj = model.bodies[j].axis;
-      H(j, i) = model.bodies[j].type == model::JointType::kRevolute ? zj.dot(mu) : zj.dot(f);
+      const Eigen::Vector3d& zj = ws.axis_world[j];
+      H(j, i) = model.bodies[j].type == model::JointType::kRevolute
+                    ? zj.dot(L - ws.T_world_body[j].translation().cross(f))
+                    : zj.dot(f);
       H(i, j) = H(j, i);
     }
   }

@@ -25,17 +25,15 @@ struct Workspace {
   std::vector<Eigen::Vector3d> omega, omega_dot, velocity, acceleration;
   // Per body, RNEA backward pass: force and moment (about the origin) from the parent.
   std::vector<Eigen::Vector3d> force, moment;
-  // Per body, CRBA: composite mass, COM and inertia about the COM of the subtree.
-  std::vector<double> composite_mass;
-  std::vector<Eigen::Vector3d> composite_com;
-  std::vector<Eigen::Matrix3d> composite_inertia;
+  // Per body, CRBA: the joint axis in world coordinates.
+  std::vector<Eigen::Vector3d> axis_world;
 
-  Eigen::VectorXd tau;           ///< result of dynamics::rnea / gravity / coriolis, q-coordinates
-  Eigen::VectorXd qdd;           ///< result of dynamics::forwardDynamics
-  Eigen::MatrixXd M;             ///< result of dynamics::crba, q-coordinates
-  Eigen::MatrixXd M_theta;       ///< inertia matrix in θ-coordinates
-  Eigen::MatrixXd M_scratch;     ///< n×n scratch for M_q = Aᵀ M_θ A
-  Eigen::MatrixXd jacobian;      ///< 6×n, result of the kinematics::…Jacobian functions
+  Eigen::VectorXd tau;        ///< result of dynamics::rnea / gravity / coriolis, q-coordinates
+  Eigen::VectorXd qdd;        ///< result of dynamics::forwardDynamics
+  Eigen::MatrixXd M;          ///< result of dynamics::crba, q-coordinates
+  Eigen::MatrixXd M_theta;    ///< inertia matrix in θ-coordinates
+  Eigen::MatrixXd M_scratch;  ///< n×n scratch for M_q = Aᵀ M_θ A
+  Eigen::MatrixXd jacobian;   ///< 6×n, result of the kinematics::…Jacobian functions
   Eigen::LLT<Eigen::MatrixXd> llt;
 };
 
