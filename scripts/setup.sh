@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian packages taskframe needs (only those missing) and builds it.
 # Environment: BUILD_DIR (default build), BUILD_TYPE (default Release), TASKFRAME_WERROR (ON/OFF),
-# TASKFRAME_SANITIZE (ON/OFF: AddressSanitizer + UndefinedBehaviorSanitizer).
+# TASKFRAME_SANITIZE (ON/OFF: AddressSanitizer + UndefinedBehaviorSanitizer), TASKFRAME_BENCH
+# (ON/OFF: the benchmarks in bench/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -24,5 +25,6 @@ fi
 
 build_dir=${BUILD_DIR:-build}
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}" \
-  -DTASKFRAME_WERROR="${TASKFRAME_WERROR:-OFF}" -DTASKFRAME_SANITIZE="${TASKFRAME_SANITIZE:-OFF}" >/dev/null
+  -DTASKFRAME_WERROR="${TASKFRAME_WERROR:-OFF}" -DTASKFRAME_SANITIZE="${TASKFRAME_SANITIZE:-OFF}" \
+  -DTASKFRAME_BENCH="${TASKFRAME_BENCH:-ON}" >/dev/null
 cmake --build "$build_dir" --parallel "$(nproc)"
