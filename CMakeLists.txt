@@ -18,6 +18,9 @@ if(TASKFRAME_WERROR)
 endif()
 if(TASKFRAME_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # GCC 12 reports false "maybe uninitialized" warnings in libstdc++'s <regex> (pulled in by
+  # Catch2) when ASan instruments it; the Release build keeps the warning.
+  add_compile_options(-Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
