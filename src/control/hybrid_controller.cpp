@@ -96,27 +96,38 @@ void HybridController::kinematics(const Eigen::VectorXd& q, const Eigen::VectorX
   state_.path_error = std::abs(state_.path_point.lateral);
 }
 
-Vector6d HybridController::contactWrenchWorld(const Vector6d& sensor_tool,
-                                              const Vector6d& accel_world_o) const {
-  // Newton–Euler on the payload (Siciliano et al., Robotics, eqs. 7.103–7.104), world axes.
-  const Eigen::Matrix3d& R_world_tool = state_.T_world_tool.linear();
-  const Eigen::Vector3d p_t = state_.T_world_tool.translation();
+HybridController::PayloadDemand HybridController::payloadDemand(
+    const Vector6d& accel_world_o) const {
+  // Newton–Euler on the payload (Siciliano et al., Robotics, eqs. 7.103–7.104), world axes: the
+  // force and the moment about its COM that everything but gravity must apply for its motion.
+  PayloadDemand demand;
   const Eigen::Vector3d p_o = state_.T_world_task.translation();
-  const Eigen::Vector3d p_c = state_.T_world_payload * payload_.inertial.com;
+  demand.p_com = state_.T_world_payload * payload_.inertial.com;
   const Eigen::Matrix3d& R_wp = state_.T_world_payload.linear();
   const Eigen::Matrix3d I_c = R_wp * payload_.inertial.inertia * R_wp.transpose();
   const double m = payload_.inertial.mass;
   const Eigen::Vector3d w = twist_world_.tail<3>();
   const Eigen::Vector3d w_dot = accel_world_o.tail<3>();
-  const Eigen::Vector3d r_oc = p_c - p_o;
+  const Eigen::Vector3d r_oc = demand.p_com - p_o;
   const Eigen::Vector3d a_c = accel_world_o.head<3>() + w_dot.cross(r_oc) + w.cross(w.cross(r_oc));
+  demand.force = m * a_c - m * model_.gravity;
+  demand.moment_com = I_c * w_dot + w.cross(I_c * w);
+  return demand;
+}
+
+Vector6d HybridController::contactWrenchWorld(const Vector6d& sensor_tool,
+                                              const Vector6d& accel_world_o) const {
+  const PayloadDemand demand = payloadDemand(accel_world_o);
+  const Eigen::Matrix3d& R_world_tool = state_.T_world_tool.linear();
+  const Eigen::Vector3d p_t = state_.T_world_tool.translation();
+  const Eigen::Vector3d r_oc = demand.p_com - state_.T_world_task.translation();
   // The flange's wrench on the payload is minus the sensor's (payload on flange).
   const Eigen::Vector3d f_fp = -(R_world_tool * sensor_tool.head<3>());
   const Eigen::Vector3d m_fp_t = -(R_world_tool * sensor_tool.tail<3>());
-  const Eigen::Vector3d m_fp_c = m_fp_t + (p_t - p_c).cross(f_fp);
-  // Environment on payload: m a_c = f_fp + m g + f_ep; I ω̇ + ω × I ω = m_fp,c + m_ep,c.
-  const Eigen::Vector3d f_ep = m * a_c - f_fp - m * model_.gravity;
-  const Eigen::Vector3d m_ep_c = I_c * w_dot + w.cross(I_c * w) - m_fp_c;
+  const Eigen::Vector3d m_fp_c = m_fp_t + (p_t - demand.p_com).cross(f_fp);
+  // What the flange does not supply, the environment does: f_ep = demand − f_fp.
+  const Eigen::Vector3d f_ep = demand.force - f_fp;
+  const Eigen::Vector3d m_ep_c = demand.moment_com - m_fp_c;
   Vector6d out;
   out.head<3>() = -f_ep;
   out.tail<3>() = -(m_ep_c + r_oc.cross(f_ep));
@@ -124,22 +135,13 @@ Vector6d HybridController::contactWrenchWorld(const Vector6d& sensor_tool,
 }
 
 Vector6d HybridController::freeSensorReading(const Vector6d& accel_world_o) const {
+  // A free payload gets all of its demand from the flange; the sensor reads the opposite.
+  const PayloadDemand demand = payloadDemand(accel_world_o);
   const Eigen::Matrix3d& R_world_tool = state_.T_world_tool.linear();
   const Eigen::Vector3d p_t = state_.T_world_tool.translation();
-  const Eigen::Vector3d p_o = state_.T_world_task.translation();
-  const Eigen::Vector3d p_c = state_.T_world_payload * payload_.inertial.com;
-  const Eigen::Matrix3d& R_wp = state_.T_world_payload.linear();
-  const Eigen::Matrix3d I_c = R_wp * payload_.inertial.inertia * R_wp.transpose();
-  const double m = payload_.inertial.mass;
-  const Eigen::Vector3d w = twist_world_.tail<3>();
-  const Eigen::Vector3d w_dot = accel_world_o.tail<3>();
-  const Eigen::Vector3d r_oc = p_c - p_o;
-  const Eigen::Vector3d a_c = accel_world_o.head<3>() + w_dot.cross(r_oc) + w.cross(w.cross(r_oc));
-  const Eigen::Vector3d f_fp = m * a_c - m * model_.gravity;
-  const Eigen::Vector3d m_fp_c = I_c * w_dot + w.cross(I_c * w);
-  const Eigen::Vector3d m_fp_t = m_fp_c + (p_c - p_t).cross(f_fp);
+  const Eigen::Vector3d m_fp_t = demand.moment_com + (demand.p_com - p_t).cross(demand.force);
   Vector6d out;
-  out.head<3>() = -(R_world_tool.transpose() * f_fp);
+  out.head<3>() = -(R_world_tool.transpose() * demand.force);
   out.tail<3>() = -(R_world_tool.transpose() * m_fp_t);
   return out;
 }

@@ -107,6 +107,12 @@ class HybridController {
   Vector6d freeSensorReading(const Vector6d& accel_world_o) const;
 
  private:
+  /// Force and moment about the COM (world axes) that all but gravity must apply to the payload
+  /// for its current motion, and the COM's position.
+  struct PayloadDemand {
+    Eigen::Vector3d force, moment_com, p_com;
+  };
+  PayloadDemand payloadDemand(const Vector6d& accel_world_o) const;
   void kinematics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
 
   model::RobotModel model_;
