@@ -22,12 +22,7 @@ const task::HybridTask& cylinderTask() {
 }
 
 control::GrippedPayload payloadOf(const task::HybridTask& task) {
-  const auto& p = task.settings.scene.payload;
-  control::GrippedPayload g;
-  g.inertial = model::solidCylinder(p.mass, p.radius, p.height);
-  g.T_tool_payload = p.T_tool_payload;
-  g.p_payload_base = Eigen::Vector3d(0, 0, -0.5 * p.height);
-  return g;
+  return control::grippedPayload(task.settings.scene.payload);
 }
 
 /// A start configuration of the task (the runner's IK) with a moving state.

@@ -87,11 +87,7 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   const double dt = settings.sim.dt;
   const double plane_z = settings.scene.plane.height;
 
-  control::GrippedPayload payload;
-  payload.inertial =
-      model::solidCylinder(payload_spec.mass, payload_spec.radius, payload_spec.height);
-  payload.T_tool_payload = payload_spec.T_tool_payload;
-  payload.p_payload_base = Eigen::Vector3d(0, 0, -0.5 * payload_spec.height);
+  const control::GrippedPayload payload = control::grippedPayload(payload_spec);
 
   // Start pose: the base centre `start_clearance` above the path's start, base face down, payload
   // x along the path's initial tangent (task frame at s = 0).

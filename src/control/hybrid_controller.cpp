@@ -28,6 +28,14 @@ Eigen::Matrix3d expSo3(const Eigen::Vector3d& w) {
 
 }  // namespace
 
+GrippedPayload grippedPayload(const task::SceneSettings::Payload& spec) {
+  GrippedPayload payload;
+  payload.inertial = model::solidCylinder(spec.mass, spec.radius, spec.height);
+  payload.T_tool_payload = spec.T_tool_payload;
+  payload.p_payload_base = Eigen::Vector3d(0, 0, -0.5 * spec.height);
+  return payload;
+}
+
 HybridController::HybridController(const model::RobotModel& robot,
                                    const Eigen::Isometry3d& T_world_base,
                                    const GrippedPayload& payload,

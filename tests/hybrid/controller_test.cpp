@@ -14,12 +14,7 @@ using namespace taskframe;
 namespace {
 
 control::GrippedPayload payloadOf(const task::HybridTask& task) {
-  const auto& p = task.settings.scene.payload;
-  control::GrippedPayload g;
-  g.inertial = model::solidCylinder(p.mass, p.radius, p.height);
-  g.T_tool_payload = p.T_tool_payload;
-  g.p_payload_base = Eigen::Vector3d(0, 0, -0.5 * p.height);
-  return g;
+  return control::grippedPayload(task.settings.scene.payload);
 }
 
 Eigen::VectorXd someQ() {

@@ -38,6 +38,10 @@ struct GrippedPayload {
   Eigen::Vector3d p_payload_base = Eigen::Vector3d::Zero();  ///< o_T in the payload frame, m
 };
 
+/// The task file's gripped cylinder as the controller knows it: a solid cylinder whose base
+/// centre (the task origin) is at z = −height/2 in the payload frame.
+GrippedPayload grippedPayload(const task::SceneSettings::Payload& spec);
+
 /// What the phase sequencer asks of the controller for one step, per axis of T.
 struct AxisCommand {
   std::array<bool, 6> force{};             ///< S_f diagonal: true = force-controlled
