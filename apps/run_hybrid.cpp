@@ -4,10 +4,13 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "commands.hpp"
+#include "taskframe/sim/hybrid_coupling.hpp"
 #include "taskframe/sim/hybrid_evaluation.hpp"
 #include "taskframe/sim/hybrid_run.hpp"
 #include "taskframe/sim/replay_recorder.hpp"
@@ -44,8 +47,68 @@ Json statJson(const sim::AxisStat& s, bool with_reference) {
   return j;
 }
 
+Json couplingJson(const task::HybridTask& task, const sim::CouplingMatrix& m) {
+  Json j = Json::object();
+  j["phase"] = task.coupling->phase;
+  j["step_time"] = m.step_time;
+  j["observe"] = task.coupling->observe;
+  j["solver_iterations"] = task.settings.scene.solver_iterations;
+  Json quantities = Json(Json::Array{}), steps = Json(Json::Array{});
+  Json response = Json(Json::Array{}), normalized = Json(Json::Array{});
+  for (std::size_t i = 0; i < m.quantities.size(); ++i) {
+    quantities.push(m.quantities[i]);
+    steps.push(m.steps[i]);
+    Json row = Json(Json::Array{}), row_n = Json(Json::Array{});
+    for (Eigen::Index k = 0; k < m.response.cols(); ++k) {
+      row.push(m.response(static_cast<Eigen::Index>(i), k));
+      row_n.push(m.normalized(static_cast<Eigen::Index>(i), k));
+    }
+    response.push(row);
+    normalized.push(row_n);
+  }
+  j["quantities"] = quantities;
+  j["steps"] = steps;
+  j["response"] = response;
+  j["normalized"] = normalized;
+  j["max_off_diagonal"] = m.max_off_diagonal;
+  if (m.worst_row >= 0) {
+    j["worst"] = m.quantities[m.worst_row] + " after the step on " + m.quantities[m.worst_column];
+  }
+  j["max"] = task.coupling->max;
+  j["contact_lost"] = m.contact_lost;
+  j["met"] = m.met;
+  return j;
+}
+
+void printCoupling(const task::HybridTask& task, const sim::CouplingMatrix& m) {
+  std::printf(
+      "\ncoupling matrix (phase %s, steps at t = %.3f s, observed %.2f s, Bullet solver %d "
+      "iterations)\n  response of | step on",
+      task.coupling->phase.c_str(), m.step_time, task.coupling->observe,
+      task.settings.scene.solver_iterations);
+  for (const auto& q : m.quantities) std::printf(" %8s", q.c_str());
+  std::printf("\n  %-11s | %7s", "", "");
+  for (double s : m.steps) std::printf(" %8.3g", s);
+  std::printf("\n");
+  for (std::size_t i = 0; i < m.quantities.size(); ++i) {
+    std::printf("  %-11s | %7s", m.quantities[i].c_str(), "");
+    for (Eigen::Index k = 0; k < m.normalized.cols(); ++k) {
+      std::printf(" %7.2f%%", 100 * m.normalized(static_cast<Eigen::Index>(i), k));
+    }
+    std::printf("\n");
+  }
+  std::printf("max off-diagonal %.2f %%", 100 * m.max_off_diagonal);
+  if (m.worst_row >= 0) {
+    std::printf(" (%s after the step on %s)", m.quantities[m.worst_row].c_str(),
+                m.quantities[m.worst_column].c_str());
+  }
+  std::printf(" (<= %.3g %%)%s  %s\n", 100 * task.coupling->max,
+              m.contact_lost ? ", contact lost in a stepped run" : "", m.met ? "ok" : "FAILED");
+}
+
 Json hybridSummary(const task::HybridTask& task, const sim::HybridRunResult& run,
-                   const sim::HybridEvaluation& ev, bool ok) {
+                   const sim::HybridEvaluation& ev,
+                   const std::optional<sim::CouplingMatrix>& coupling, bool ok) {
   Json s = Json::object();
   s["ok"] = ok;
   s["task"] = task.name;
@@ -74,6 +137,7 @@ Json hybridSummary(const task::HybridTask& task, const sim::HybridRunResult& run
   contact["loss_detected_at"] = run.contact_lost ? Json(run.contact_lost_at) : Json();
   contact["safe_hold"] = run.contact_lost;
   s["contact"] = contact;
+  if (coupling) s["coupling"] = couplingJson(task, *coupling);
   s["real_time_factor"] = run.real_time_factor;
   s["controller_step_us"] = run.controller_step_us;
   Json timing = Json::object();
@@ -192,16 +256,32 @@ int runHybridTask(const yaml::Reader& reader, const RunOptions& options) {
   run.log.write((dir / "log.csv").string(), run.phase_column, run.phase_names);
   replay.write(dir / "replay.json");
   const sim::HybridEvaluation ev = sim::evaluateHybrid(task, run);
-  const bool ok = !run.diverged && run.completed && !run.contact_lost && ev.expectations_ok;
-  if (!options.json && !options.quiet) printHybridTable(task, run, ev);
-  writeSummary(options, dir, hybridSummary(task, run, ev, ok));
+  std::optional<sim::CouplingMatrix> coupling;
+  if (task.coupling && !run.diverged) {
+    try {
+      coupling = sim::measureCoupling(task, *task.coupling, {}, run);
+    } catch (const std::runtime_error& e) {
+      std::cerr << "run failed: " << e.what() << "\n";
+      return kExitRunFailed;
+    }
+  }
+  const bool ok = !run.diverged && run.completed && !run.contact_lost && ev.expectations_ok &&
+                  (!coupling || coupling->met);
+  if (!options.json && !options.quiet) {
+    printHybridTable(task, run, ev);
+    if (coupling) printCoupling(task, *coupling);
+  }
+  writeSummary(options, dir, hybridSummary(task, run, ev, coupling, ok));
   if (run.diverged) {
     std::cerr << "run failed: " << run.failure << "\n";
     return kExitRunFailed;
   }
   if (!ok) {
     std::cerr << "run finished, but "
-              << (run.contact_lost ? "the contact was lost" : "an expectation failed") << "\n";
+              << (run.contact_lost             ? "the contact was lost"
+                  : coupling && !coupling->met ? "the coupling matrix is off its bound"
+                                               : "an expectation failed")
+              << "\n";
     return kExitExpectationFailed;
   }
   return kExitOk;

@@ -142,7 +142,7 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   // The plant.
   WorldOptions world_options;
   world_options.dt = dt;
-  world_options.solver_iterations = options.solver_iterations;
+  world_options.solver_iterations = task.settings.scene.solver_iterations;
   World world(arm_world.gravity, world_options);
   RobotBody robot(world, arm_world);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(task.robot.dof());
@@ -154,8 +154,8 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   scene_options.height = payload_spec.height;
   scene_options.mass = payload_spec.mass;
   scene_options.T_tool_payload = payload_spec.T_tool_payload;
-  scene_options.ring_spheres = options.ring_spheres;
-  scene_options.sphere_radius = options.sphere_radius;
+  scene_options.ring_spheres = task.settings.scene.base_ring.spheres;
+  scene_options.sphere_radius = task.settings.scene.base_ring.sphere_radius;
   CylinderScene scene(world, robot, scene_options);
   WristSensor sensor(settings.sensor, dt);
 

@@ -62,6 +62,7 @@ HybridController::HybridController(const model::RobotModel& robot,
   T_joint_payload_ = model_.T_last_tool * payload.T_tool_payload;
   // First-order low-pass, backward Euler: y += α (x − y), α = dt / (dt + 1/(2π f_c)).
   filter_alpha_ = dt / (dt + 1.0 / (2.0 * kPi * gains.force_filter_hz));
+  disturbance_alpha_ = dt / (dt + 1.0 / (2.0 * kPi * gains.disturbance_filter_hz));
   J_.setZero();
   M_.setIdentity();
   n_.setZero();
@@ -218,9 +219,11 @@ const Vector6d& HybridController::step(const Eigen::VectorXd& q, const Eigen::Ve
   const Vector6d wrench_world = contactWrenchWorld(sensor - bias_sensor_, accel_world_);
   if (!filter_primed_) {
     wrench_filtered_ = wrench_world;
+    disturbance_world_ = wrench_world;
     filter_primed_ = true;
   } else {
     wrench_filtered_ += filter_alpha_ * (wrench_world - wrench_filtered_);
+    disturbance_world_ += disturbance_alpha_ * (wrench_world - disturbance_world_);
   }
   state_.wrench_task_raw.noalias() = A.transpose() * wrench_world;
   state_.wrench_task.noalias() = A.transpose() * wrench_filtered_;
@@ -324,10 +327,24 @@ const Vector6d& HybridController::step(const Eigen::VectorXd& q, const Eigen::Ve
     } else {
       qdd_ = lu_.solve(b);
     }
-    // τ = M q̈* + n + J_oᵀ A F* (docs/control-reference.md 4).
+    // τ = M q̈* + n + J_oᵀ A (F* + S_v F̂_f) (docs/control-reference.md 4). With
+    // disturbance_compensation, on the translational motion axes of a contact, where the natural
+    // constraints make the contact force zero, what F̂ measures is a disturbance (a push,
+    // friction) that the plant adds as −J_oᵀ A F_T; cancelling it with the measurement keeps the
+    // decoupling exact for it too (inverse dynamics with contact force measurement: Siciliano et
+    // al., Robotics, 2009, §9.3). Without it a lateral push reaches the constrained rows through
+    // the off-diagonal terms of J_o M⁻¹ J_oᵀ. Forces only: on the rotational axes the estimate's
+    // noise would drive the wrist's small inertia. The estimate has its own low-pass
+    // (disturbance_filter_hz), a trade of rejection speed against noise (docs/hybrid-control.md).
+    Vector6d wrench_task = F_star;
+    if (command.in_contact && gains_.disturbance_compensation) {
+      const Eigen::Vector3d force_task = R_wt.transpose() * disturbance_world_.head<3>();
+      for (int i = 0; i < 3; ++i)
+        if (!command.force[i]) wrench_task[i] = force_task[i];
+    }
     tau_.noalias() = M_ * qdd_;
     tau_ += n_;
-    tau_.noalias() += J_.transpose() * (A * F_star);
+    tau_.noalias() += J_.transpose() * (A * wrench_task);
   } else {
     // Raibert–Craig: τ = J_oᵀ A (S_v Λ₀ (K_p e + K_d (V_d − V)) + S_f F*) + g(q).
     Vector6d w_task;

@@ -116,6 +116,7 @@ const AxisCommand& HybridPhases::update(double t, HybridController& controller) 
     w_dot = -0.5 * kPi / kBlendTime * std::sin(kPi * tp / kBlendTime);
   }
   command_.follow_path = phase.follows_path && task_.path.has_value();
+  command_.in_contact = phase.in_contact;
   for (int i = 0; i < 6; ++i) {
     const task::ArtificialConstraint& a = phase.artificial[i];
     const double value = a.reference.value(tp, path_speed) + (phase.in_contact ? offset_[i] : 0.0);

@@ -1,6 +1,7 @@
 // Reader of the scene/controller/sensor/sim sections of a hybrid task (hybrid_settings.hpp).
 // The hybrid engineer may add keys here: see the header's note.
 #include <cmath>
+#include <sstream>
 
 #include "taskframe/task/hybrid_settings.hpp"
 
@@ -19,7 +20,7 @@ Vector6d gains(const yaml::Reader& r, const YAML::Node& node, const std::string&
 
 SceneSettings readScene(const yaml::Reader& r, const YAML::Node& node) {
   SceneSettings s;
-  r.expectKeys(node, "scene", {"plane", "payload"});
+  r.expectKeys(node, "scene", {"plane", "payload", "base_ring", "solver_iterations"});
   if (auto plane = r.optional(node, "plane")) {
     r.expectKeys(*plane, "scene.plane", {"height", "friction"});
     if (auto v = r.optional(*plane, "height")) s.plane.height = r.number(*v, "plane height");
@@ -37,12 +38,38 @@ SceneSettings readScene(const yaml::Reader& r, const YAML::Node& node) {
     if (auto v = r.optional(*payload, "grasp"))
       s.payload.T_tool_payload = r.pose(*v, "payload grasp");
   }
+  if (auto ring = r.optional(node, "base_ring")) {
+    r.expectKeys(*ring, "scene.base_ring", {"spheres", "sphere_radius"});
+    if (auto v = r.optional(*ring, "spheres")) {
+      s.base_ring.spheres = r.integer(*v, "base_ring spheres");
+      if (s.base_ring.spheres < 3)
+        r.fail(*v,
+               "base_ring spheres must be >= 3 (got " + std::to_string(s.base_ring.spheres) + ")");
+    }
+    if (auto v = r.optional(*ring, "sphere_radius")) {
+      s.base_ring.sphere_radius = r.positive(*v, "base_ring sphere_radius");
+      if (s.base_ring.sphere_radius >= s.payload.radius) {
+        std::ostringstream o;
+        o << "base_ring sphere_radius " << s.base_ring.sphere_radius
+          << " m must be smaller than the payload radius " << s.payload.radius << " m";
+        r.fail(*v, o.str());
+      }
+    }
+  }
+  if (auto v = r.optional(node, "solver_iterations")) {
+    s.solver_iterations = r.integer(*v, "solver_iterations");
+    if (s.solver_iterations < 1 || s.solver_iterations > 10000)
+      r.fail(*v, "solver_iterations must be in 1..10000 (got " +
+                     std::to_string(s.solver_iterations) + ")");
+  }
   return s;
 }
 
 ControllerSettings readController(const yaml::Reader& r, const YAML::Node& node) {
   ControllerSettings c;
-  r.expectKeys(node, "controller", {"law", "motion", "force", "force_filter_hz", "dls_damping"});
+  r.expectKeys(node, "controller",
+               {"law", "motion", "force", "force_filter_hz", "dls_damping",
+                "disturbance_compensation", "disturbance_filter_hz"});
   if (auto v = r.optional(node, "law")) {
     c.law = r.choice(*v, "controller law", {"decoupled", "raibert-craig"}) == "decoupled"
                 ? ControllerSettings::Law::kDecoupled
@@ -62,6 +89,10 @@ ControllerSettings readController(const yaml::Reader& r, const YAML::Node& node)
   if (auto v = r.optional(node, "force_filter_hz"))
     c.force_filter_hz = r.positive(*v, "force_filter_hz");
   if (auto v = r.optional(node, "dls_damping")) c.dls_damping = r.nonNegative(*v, "dls_damping");
+  if (auto v = r.optional(node, "disturbance_compensation"))
+    c.disturbance_compensation = r.boolean(*v, "disturbance_compensation");
+  if (auto v = r.optional(node, "disturbance_filter_hz"))
+    c.disturbance_filter_hz = r.positive(*v, "disturbance_filter_hz");
   return c;
 }
 

@@ -730,7 +730,7 @@ std::vector<Expectation> readExpect(const Reader& r, const YAML::Node& node,
 HybridTask readHybridTask(const Reader& r) {
   const YAML::Node root = r.root();
   std::vector<std::string> keys = {"kind", "name",        "robot",  "task_frame", "contact",
-                                   "path", "constraints", "phases", "expect"};
+                                   "path", "constraints", "phases", "expect",     "coupling"};
   for (const char* s : kHybridSettingsSections) keys.emplace_back(s);
   r.expectKeys(root, "a hybrid task", keys);
   const YAML::Node kind = r.require(root, "kind", "the task");
@@ -802,6 +802,7 @@ HybridTask readHybridTask(const Reader& r) {
                    " s");
   }
   if (auto e = r.optional(root, "expect")) task.expect = readExpect(r, *e, task.phases);
+  if (auto c = r.optional(root, "coupling")) task.coupling = readCouplingRequest(r, *c, task);
   return task;
 }
 

@@ -1,6 +1,7 @@
 // The README's main command end to end: `taskframe run tasks/cylinder_slide.yaml`.
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
@@ -60,6 +61,7 @@ TEST_CASE(
   CHECK(s["artificial"]["f_z"]["max_error"].as<double>() <= 0.5);
   CHECK(s["path_error_max"].as<double>() <= 0.5e-3);
   CHECK(s["contact"]["lost_time"].as<double>() == 0);
+  CHECK_FALSE(s["coupling"]);  // only when the task asks for it
   // The log has the task-frame quantities with their references and the phase column.
   std::ifstream log(out_dir / "log.csv");
   std::string header;
@@ -82,4 +84,38 @@ TEST_CASE("an unreachable path exits 2 before simulating and names its first bad
   INFO(err);
   CHECK(err.find("unreachable_path.yaml: error: path point s = ") != std::string::npos);
   CHECK(err.find("is unreachable") != std::string::npos);
+}
+
+TEST_CASE("taskframe run tasks/cylinder_coupling.yaml reports the coupling matrix") {
+  std::string out, err;
+  std::ostringstream args;
+  args << "run " << TASKFRAME_SOURCE_DIR
+       << "/tasks/cylinder_coupling.yaml --json --no-report --out "
+       << (std::filesystem::temp_directory_path() / "taskframe_hybrid_cli" / "coupling").string();
+  const int code = run(args.str(), out, err);
+  INFO(err);
+  CHECK(code == 0);
+  const YAML::Node s = YAML::Load(out);
+  const YAML::Node c = s["coupling"];
+  REQUIRE(c);
+  for (const char* key : {"phase", "step_time", "observe", "solver_iterations", "quantities",
+                          "steps", "response", "normalized", "max_off_diagonal", "max", "met"}) {
+    INFO(key);
+    CHECK(c[key]);
+  }
+  REQUIRE(c["quantities"].size() == 6);
+  CHECK(c["quantities"][2].as<std::string>() == "f_z");
+  CHECK(c["steps"][2].as<double>() == Approx(-2.0));
+  REQUIRE(c["normalized"].size() == 6);
+  double largest = 0;
+  for (std::size_t i = 0; i < 6; ++i) {
+    REQUIRE(c["normalized"][i].size() == 6);
+    CHECK(c["normalized"][i][i].as<double>() == Approx(1.0));
+    for (std::size_t j = 0; j < 6; ++j)
+      if (i != j) largest = std::max(largest, c["normalized"][i][j].as<double>());
+  }
+  CHECK(c["max_off_diagonal"].as<double>() == Approx(largest));
+  CHECK(largest <= c["max"].as<double>());
+  CHECK(c["met"].as<bool>());
+  CHECK(s["ok"].as<bool>());
 }

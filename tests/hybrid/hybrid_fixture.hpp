@@ -26,9 +26,11 @@ inline std::string readText(const std::string& file) {
   return s.str();
 }
 
-/// The task file with its `path:` points replaced by `points` (YAML flow text).
-inline taskframe::task::HybridTask taskWithPath(const std::string& points) {
-  std::string text = readText(taskFile());
+/// A task file of tasks/ with its `path:` points replaced by `points` (YAML flow text; empty:
+/// kept) and a short tare.
+inline taskframe::task::HybridTask taskFromFile(const std::string& file,
+                                                const std::string& points = "") {
+  std::string text = readText(file);
   const std::string key = "points: [[";
   const std::size_t a = text.find(key);
   const std::size_t b = text.find("]]", a);
@@ -38,12 +40,24 @@ inline taskframe::task::HybridTask taskWithPath(const std::string& points) {
     edited << text.substr(0, a) << "points: " << points << text.substr(b + 2);
     text = edited.str();
   }
-  const auto reader = taskframe::yaml::Reader::fromString(text, taskFile());
+  const auto reader = taskframe::yaml::Reader::fromString(text, file);
   taskframe::task::HybridTask task = taskframe::task::readHybridTask(reader);
   // Short tare (the weld settles within a few ms; 0.2 s still averages 200 readings).
   if (!task.phases.empty() && task.phases[0].until.type == taskframe::task::Condition::Type::kTime)
     task.phases[0].until.threshold = 0.2;
   return task;
+}
+
+/// The README's task with its `path:` points replaced by `points` (YAML flow text).
+inline taskframe::task::HybridTask taskWithPath(const std::string& points) {
+  return taskFromFile(taskFile(), points);
+}
+
+/// tasks/cylinder_coupling.yaml: the coupling-matrix task (decoupling test 4).
+inline std::string couplingTaskFile() {
+  std::ostringstream f;
+  f << TASKFRAME_SOURCE_DIR << "/tasks/cylinder_coupling.yaml";
+  return f.str();
 }
 
 /// A short path through the first corner: 5 cm straight, the 3 cm blend, 5 cm straight.

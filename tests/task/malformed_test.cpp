@@ -73,7 +73,8 @@ TEST_CASE("Malformed hybrid tasks give the exact message at LINE:COL") {
       {"unknown top-level key",
        {{11, "gains: {kp: 1}"}},
        "11:1: error: unknown key 'gains' in a hybrid task (allowed: kind, name, robot, "
-       "task_frame, contact, path, constraints, phases, expect, scene, controller, sensor, sim)",
+       "task_frame, contact, path, constraints, phases, expect, coupling, scene, controller, "
+       "sensor, sim)",
        "gains"},
       {"missing axis (natural), no contact model",
        {{5, ""}, {8, "  natural: {f_x: 0, f_y: 0, v_z: 0, w_x: 0, w_y: 0}"}},
@@ -282,6 +283,68 @@ TEST_CASE("Malformed hybrid tasks give the exact message at LINE:COL") {
         {11, "scene: {plane: {friction: 0}}"}},
        "5:42: error: contact friction 0.3 differs from scene.plane.friction 0",
        "0.3"},
+      {"coupling: a step on a natural axis",
+       {{11,
+         "coupling: {steps: {v_x: 0.01, v_y: 0.002, f_z: -2, m_x: 0.02, m_y: 0.02, w_z: 0.02, m_z: "
+         "0.1}}"}},
+       "11:0: error: coupling steps: m_z is a natural constraint in phase 'main'; the "
+       "artificial quantity on axis rz is w_z",
+       "m_z"},
+      {"coupling: an artificial axis without a step",
+       {{11, "coupling: {steps: {v_x: 0.01, v_y: 0.002, f_z: -2, m_x: 0.02, m_y: 0.02}}"}},
+       "11:0: error: coupling steps: missing a step for w_z (every artificial axis of "
+       "phase 'main' needs one)",
+       "{v_x"},
+      {"coupling: a step that makes the normal force pull",
+       {{11,
+         "coupling: {steps: {v_x: 0.01, v_y: 0.002, f_z: 12, m_x: 0.02, m_y: 0.02, w_z: 0.02}}"}},
+       "11:0: error: coupling step f_z = 12 N takes the normal force to 2 N >= 0, which "
+       "would pull on the plane (f_z < 0 presses)",
+       "12"},
+      {"coupling: a zero step",
+       {{11, "coupling: {steps: {v_x: 0.01, v_y: 0.0, f_z: -2, m_x: 0.02, m_y: 0.02, w_z: 0.02}}"}},
+       "11:0: error: coupling step v_y must not be zero",
+       "0.0,"},
+      {"coupling: an unknown phase",
+       {{11,
+         "coupling: {phase: slide, steps: {v_x: 0.01, v_y: 0.002, f_z: -2, m_x: 0.02, m_y: 0.02, "
+         "w_z: 0.02}}"}},
+       "11:0: error: coupling phase 'slide' is not one of the task's phases",
+       "slide"},
+      {"coupling: longer than its phase",
+       {{11,
+         "coupling: {after: 30, steps: {v_x: 0.01, v_y: 0.002, f_z: -2, m_x: 0.02, m_y: 0.02, w_z: "
+         "0.02}}"}},
+       "11:0: error: coupling after + observe = 30.4 s is longer than phase 'main' (4 s)",
+       "30"},
+      {"coupling: unknown key",
+       {{11,
+         "coupling: {at: 1, steps: {v_x: 0.01, v_y: 0.002, f_z: -2, m_x: 0.02, m_y: 0.02, w_z: "
+         "0.02}}"}},
+       "11:0: error: unknown key 'at' in coupling (allowed: phase, after, observe, "
+       "steps, max)",
+       "at"},
+      {"scene: solver iterations out of range",
+       {{11, "scene: {solver_iterations: 0}"}},
+       "11:0: error: solver_iterations must be in 1..10000 (got 0)",
+       "0}"},
+      {"scene: a base ring of two spheres",
+       {{11, "scene: {base_ring: {spheres: 2}}"}},
+       "11:0: error: base_ring spheres must be >= 3 (got 2)",
+       "2}"},
+      {"scene: ring spheres as large as the payload",
+       {{11, "scene: {payload: {radius: 0.04}, base_ring: {sphere_radius: 0.05}}"}},
+       "11:0: error: base_ring sphere_radius 0.05 m must be smaller than the payload "
+       "radius 0.04 m",
+       "0.05"},
+      {"controller: a negative disturbance filter cutoff",
+       {{11, "controller: {disturbance_compensation: true, disturbance_filter_hz: -1}"}},
+       "11:0: error: disturbance_filter_hz must be positive",
+       "-1"},
+      {"controller: disturbance compensation not a boolean",
+       {{11, "controller: {disturbance_compensation: maybe}"}},
+       "11:0: error: disturbance_compensation must be true or false, not 'maybe'",
+       "maybe"},
       {"missing robot", {{3, ""}}, "1:1: error: missing 'robot' in the task", ""},
   };
   for (const Case& c : cases) {

@@ -52,6 +52,9 @@ struct AxisCommand {
   /// y track a desired point integrated from the reference twist.
   bool follow_path = false;
   double s_ref = 0;  ///< m, progress reference along the path
+  /// In contact: the contact model says the wrench on the motion axes is zero, so what the sensor
+  /// measures there is a disturbance, which the decoupled law may cancel.
+  bool in_contact = false;
 };
 
 /// What the controller measured and computed in its last step (for phases, faults and logs).
@@ -132,6 +135,7 @@ class HybridController {
   Eigen::Isometry3d T_joint_payload_;  // payload frame in the last joint frame
   Eigen::Isometry3d T_joint_tool_;
   double filter_alpha_;
+  double disturbance_alpha_;
   Vector6d lambda0_;  // Raibert–Craig: diagonal task inertia at reset (kg, kg·m²)
 
   // Per-step scratch and state (fixed size: no allocation).
@@ -144,6 +148,7 @@ class HybridController {
   Eigen::Matrix3d R_desired_;
   Vector6d integral_ = Vector6d::Zero();
   Vector6d wrench_filtered_ = Vector6d::Zero();
+  Vector6d disturbance_world_ = Vector6d::Zero();  // for disturbance_compensation, W
   bool filter_primed_ = false;
   Vector6d bias_sensor_ = Vector6d::Zero();
   Vector6d bias_sum_ = Vector6d::Zero();

@@ -34,8 +34,19 @@ struct SceneSettings {
     /// `payload-base-center` is T_tool_payload · (0, 0, −height/2).
     Eigen::Isometry3d T_tool_payload = Eigen::Isometry3d::Identity();
   };
+  /// The payload's base as the plant sees it: a ring of small spheres at the rim, which gives a
+  /// persistent full-face contact (docs/bullet-notes.md, "Contact wrench").
+  struct BaseRing {
+    int spheres = 8;               ///< ≥ 3
+    double sphere_radius = 0.002;  ///< m, > 0 and < the payload radius
+  };
   Plane plane;
   Payload payload;
+  BaseRing base_ring;
+  /// Bullet's constraint solver (projected Gauss–Seidel) iterations per step: the plant's
+  /// contact fidelity. 10 keeps the main task 20× faster than real time; the decoupling
+  /// measurements need about 100 for a rigid contact (docs/hybrid-control.md, "Plant fidelity").
+  int solver_iterations = 10;
 };
 
 /// `controller:` — gains of the hybrid law (docs/control-reference.md). Axis order [x y z rx ry
@@ -55,6 +66,13 @@ struct ControllerSettings {
   Vector6d force_windup = Vector6d::Constant(2.0);
   double force_filter_hz = 50.0;  ///< cutoff of the first-order low-pass on the estimated wrench
   double dls_damping = 0.01;      ///< λ of damped least squares near singularities
+  /// In a phase in contact, the force measured on the translational motion axes (zero by the
+  /// natural constraints) is a disturbance: the decoupled law cancels it, τ += J_oᵀ A S_v F̂
+  /// (docs/hybrid-control.md, "Disturbance compensation"). Off by default: it feeds the
+  /// sensor's noise into the motion axes.
+  bool disturbance_compensation = false;
+  /// Cutoff (Hz) of the first-order low-pass on the force that disturbance_compensation cancels.
+  double disturbance_filter_hz = 20.0;
 };
 
 /// `sensor:` — the wrist force/torque sensor model.

@@ -19,6 +19,7 @@
 #include "taskframe/model/robot_model.hpp"
 #include "taskframe/task/axes.hpp"
 #include "taskframe/task/contact_model.hpp"
+#include "taskframe/task/coupling_request.hpp"
 #include "taskframe/task/hybrid_settings.hpp"
 #include "taskframe/task/path.hpp"
 #include "taskframe/task/reference.hpp"
@@ -154,6 +155,8 @@ struct HybridTask {
   /// ending at {path: end} when there is a path, else at sim.duration.
   std::vector<Phase> phases;
   std::vector<Expectation> expect;
+  /// `coupling:` — measure the coupling matrix (decoupling test 4) after the run; absent: not.
+  std::optional<CouplingRequest> coupling;
   /// Sum of the phases' nominal durations (s); 0 when any is unknown.
   double nominal_duration = 0;
 };

@@ -36,9 +36,6 @@ struct HybridRunOptions {
   Eigen::Isometry3d T_world_base = Eigen::Isometry3d::Identity();
   /// Height (m) of the base face above the plane at the start (the approach closes it).
   double start_clearance = 0.01;
-  int ring_spheres = 8;
-  int solver_iterations = 10;  ///< Bullet's multibody PGS iterations per step
-  double sphere_radius = 0.002;
   /// Stop the run at this simulated time (s; < 0: the task's own end).
   double stop_time = -1;
   /// Joint seed for the start pose (empty: a tool-down seed for six-joint arms).
