@@ -98,11 +98,7 @@ void CylinderScene::placePayloadAtWeld() {
   const Eigen::Isometry3d T_world_payload = robot_.toolPose() * options_.T_tool_payload;
   payload_->setWorldTransform(toBt(T_world_payload));
   payload_->setCenterOfMassTransform(toBt(T_world_payload));
-  // The flange's velocity at the payload centre (the link's twist from the multibody).
-  const btMultiBody* mb = robot_.multiBody();
-  const int link = robot_.lastLinkIndex();
-  (void)mb;
-  (void)link;
+  // Placed only while the arm is at rest (construction, start pose): so is the payload.
   payload_->setLinearVelocity(btVector3(0, 0, 0));
   payload_->setAngularVelocity(btVector3(0, 0, 0));
 }

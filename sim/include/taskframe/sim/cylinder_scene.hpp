@@ -46,7 +46,7 @@ class CylinderScene {
   CylinderScene(const CylinderScene&) = delete;
   CylinderScene& operator=(const CylinderScene&) = delete;
 
-  /// Puts the payload at its welded pose with the flange's velocity (after robot.setState).
+  /// Puts the payload at its welded pose, at rest (after robot.setState with q̇ = 0).
   void placePayloadAtWeld();
 
   /// After a step: the wrench [f; m] the payload applied to the flange, tool axes, moment about
