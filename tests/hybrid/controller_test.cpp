@@ -1,6 +1,7 @@
 // The controller's pieces without Bullet: payload merge, contact-wrench estimation, σ_min.
 #include <Eigen/SVD>
 #include <catch2/catch.hpp>
+#include <utility>
 
 #include "hybrid_fixture.hpp"
 #include "support/allocation_counter.hpp"
@@ -82,13 +83,18 @@ TEST_CASE("a free payload's predicted reading maps to zero contact wrench; σ_mi
   CHECK(c.state().sigma_min == Approx(svd.singularValues()[5]).epsilon(1e-6));
 }
 
-TEST_CASE("the hybrid controller's step allocates nothing (decoupled and Raibert–Craig)") {
+TEST_CASE(
+    "the hybrid controller's step allocates nothing (decoupled, with disturbance compensation, "
+    "Raibert–Craig)") {
   // docs/style.md: no allocation in the control loop; counted by tests/support/allocation_counter.
   const task::HybridTask task = hybrid_test::taskWithPath("");
-  for (const auto law :
-       {task::ControllerSettings::Law::kDecoupled, task::ControllerSettings::Law::kRaibertCraig}) {
+  using Law = task::ControllerSettings::Law;
+  const std::pair<Law, bool> variants[] = {
+      {Law::kDecoupled, false}, {Law::kDecoupled, true}, {Law::kRaibertCraig, false}};
+  for (const auto& [law, compensation] : variants) {
     task::ControllerSettings gains = task.settings.controller;
     gains.law = law;
+    gains.disturbance_compensation = compensation;
     control::HybridController c(task.robot, Eigen::Isometry3d::Identity(), payloadOf(task), gains,
                                 task.task_frame, &*task.path, 0.001);
     const Eigen::VectorXd q = someQ();
@@ -98,6 +104,7 @@ TEST_CASE("the hybrid controller's step allocates nothing (decoupled and Raibert
     command.force = {false, false, true, true, true, false};
     command.wrench_ref << 0, 0, -10, 0, 0, 0;
     command.follow_path = true;
+    command.in_contact = true;
     control::Vector6d sensor = control::Vector6d::Zero();
     sensor(2) = 5;
     c.reset(q, qd, sensor);
