@@ -30,12 +30,8 @@ struct Stepped {
 Stepped runStepped(const task::HybridTask& task, sim::HybridDisturbances d,
                    const Eigen::Isometry3d& T_world_base = Eigen::Isometry3d::Identity(),
                    double observe = kObserve) {
-  // The slide starts at the same time in every run (same tare and approach): find it once.
-  static double slide_start = -1;
-  if (slide_start < 0) {
-    sim::HybridRunOptions probe = shortOptions(1.0);
-    slide_start = slideStart(sim::runHybrid(task, probe));
-  }
+  // Where the slide starts (the approach's end depends on the plant): a short probe run.
+  const double slide_start = slideStart(sim::runHybrid(task, shortOptions(1.0)));
   Stepped s;
   s.t_step = slide_start + kStepAfter;
   if (d.step_axis >= 0) d.step_time = s.t_step;
@@ -113,8 +109,9 @@ task::HybridTask onPlant(task::HybridTask task, int iterations, bool compensatio
 // moment on the force axis m_x. The lateral part reaches f_z through the off-diagonal terms of
 // J_o M⁻¹ J_oᵀ unless the controller cancels the measured lateral force (disturbance
 // compensation). On the main task's plant (10 iterations) the contact solve's own error then
-// dominates (measured 0.78 N with compensation, 0.52 N without); on a converged plant (100
-// iterations) compensation takes it from 0.56 N to 0.34 N (docs/hybrid-control.md).
+// dominates (measured 0.65 N with compensation, 0.52 N without, against the unpushed run); on
+// a converged plant (100 iterations) compensation takes the deviation from the reference from
+// 0.59 N to 0.35 N (docs/hybrid-control.md).
 TEST_CASE("a lateral push leaves the normal force within 5 % (decoupling test 3, force)") {
   const task::HybridTask task = taskWithPath(kStraight);
   const Stepped with = pushed(onPlant(task, 100, true));
