@@ -1,4 +1,5 @@
 // Reader of `coupling:` (coupling_request.hpp).
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -80,6 +81,31 @@ CouplingRequest readCouplingRequest(const yaml::Reader& r, const YAML::Node& nod
       }
     }
     c.step[i] = step;
+  }
+  // A moment step must stay inside the base's support with the least pressing normal force of
+  // the phase (|m| ≤ r |f_z|, as the task's own references; one step at a time).
+  if (task.contact.type == ContactType::kFaceOnPlane &&
+      phase.artificial[index(Axis::kZ)].quantity == Quantity::kWrench) {
+    const double horizon =
+        phase.nominal_duration > 0 ? phase.nominal_duration : task.settings.sim.duration;
+    double fz_lo = 0, fz_hi = 0;
+    phase.artificial[index(Axis::kZ)].reference.range(horizon, 0, task.path_speed.speed, fz_lo,
+                                                      fz_hi);
+    const double limit = task.settings.scene.payload.radius * std::abs(fz_hi);
+    for (const Axis axis : {Axis::kRx, Axis::kRy}) {
+      const int i = index(axis);
+      if (!c.step[i] || phase.artificial[i].quantity != Quantity::kWrench) continue;
+      double lo = 0, hi = 0;
+      phase.artificial[i].reference.range(horizon, 0, task.path_speed.speed, lo, hi);
+      const double reach = std::max(std::abs(lo + *c.step[i]), std::abs(hi + *c.step[i]));
+      if (reach > limit) {
+        const std::string key(quantityName(Quantity::kWrench, axis));
+        r.fail(steps[key], "coupling step " + key + " = " + str(*c.step[i]) +
+                               " N·m takes the moment to " + str(reach) +
+                               " N·m, more than the base holds (r |f_z| = " + str(limit) +
+                               " N·m): the payload would tip");
+      }
+    }
   }
   for (int i = 0; i < kAxisCount; ++i) {
     const ArtificialConstraint& a = phase.artificial[i];

@@ -1,7 +1,9 @@
 // readHybridTask: YAML → validated HybridTask (docs/design.md "Task files", issue 3). Every rule of
 // the task frame formalism that can be checked before anything moves is checked here, each
 // with an error at the node that breaks it.
+#include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <numbers>
 #include <set>
 #include <sstream>
@@ -462,7 +464,38 @@ struct ArtificialContext {
   bool has_path = false;
   double horizon = 0;  ///< s, for range checks of references
   double path_speed_max = 0;
+  /// m, radius of the flat face on the plane (face-on-plane: the payload's base); 0: no check.
+  double support_radius = 0;
 };
+
+/// On a face in full contact with a plane the contact can hold a moment about the face's centre
+/// only while the centre of pressure stays on the face: |m| ≤ r |f_z| (a disc of radius r);
+/// beyond it the payload tips. Checked every 1 ms over the horizon on the written references.
+void checkMomentsSupported(const Reader& r, const YAML::Node& at,
+                           const std::array<ArtificialConstraint, kAxisCount>& a,
+                           const ArtificialContext& ctx) {
+  const auto force = [&](Axis axis) { return a[index(axis)].quantity == Quantity::kWrench; };
+  if (ctx.support_radius <= 0 || !ctx.in_contact || !force(Axis::kZ)) return;
+  if (!force(Axis::kRx) && !force(Axis::kRy)) return;
+  const auto value = [&](Axis axis, double t) {
+    return force(axis) ? a[index(axis)].reference.value(t) : 0.0;
+  };
+  const int samples = static_cast<int>(std::ceil(ctx.horizon / 1e-3));
+  for (int k = 0; k <= samples; ++k) {
+    const double t = std::min(ctx.horizon, k * 1e-3);
+    const double m = std::hypot(value(Axis::kRx, t), value(Axis::kRy, t));
+    const double limit = ctx.support_radius * std::abs(value(Axis::kZ, t));
+    if (m > limit + 1e-12) {
+      std::ostringstream o;
+      o << std::setprecision(4) << "in " << ctx.where << " the moment references reach |m| = " << m
+        << " N·m at t = " << t
+        << " s, more than the base can hold with f_z = " << value(Axis::kZ, t)
+        << " N (|m| ≤ r |f_z| = " << limit << " N·m for the base radius r = " << ctx.support_radius
+        << " m): the payload would tip";
+      r.fail(at, o.str());
+    }
+  }
+}
 
 /// Reads one artificial map. `base` (for phases) supplies the axes the map does not write.
 std::array<ArtificialConstraint, kAxisCount> readArtificial(
@@ -546,6 +579,7 @@ std::array<ArtificialConstraint, kAxisCount> readArtificial(
                       ": write a motion reference " + name(Quantity::kTwist, i) + " for it");
     }
   }
+  checkMomentsSupported(r, map, out, ctx);
   return out;
 }
 
@@ -766,6 +800,8 @@ HybridTask readHybridTask(const Reader& r) {
   ctx.plane_contact = isPlaneContact(task.contact.type);
   ctx.has_path = task.path.has_value();
   ctx.horizon = task.settings.sim.duration;
+  if (task.contact.type == ContactType::kFaceOnPlane)
+    ctx.support_radius = task.settings.scene.payload.radius;
   ctx.path_speed_max = task.path_speed.speed;
   std::array<bool, kAxisCount> written{};
   task.artificial = readArtificial(r, r.require(constraints, "artificial", "constraints"),

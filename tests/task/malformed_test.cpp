@@ -301,6 +301,12 @@ TEST_CASE("Malformed hybrid tasks give the exact message at LINE:COL") {
        "11:0: error: coupling step f_z = 12 N takes the normal force to 2 N >= 0, which "
        "would pull on the plane (f_z < 0 presses)",
        "12"},
+      {"coupling: a moment step that tips the payload",
+       {{11,
+         "coupling: {steps: {v_x: 0.01, v_y: 0.002, f_z: -2, m_x: 0.5, m_y: 0.02, w_z: 0.02}}"}},
+       "11:0: error: coupling step m_x = 0.5 N·m takes the moment to 0.5 N·m, more than the "
+       "base holds (r |f_z| = 0.4 N·m): the payload would tip",
+       "0.5,"},
       {"coupling: a zero step",
        {{11, "coupling: {steps: {v_x: 0.01, v_y: 0.0, f_z: -2, m_x: 0.02, m_y: 0.02, w_z: 0.02}}"}},
        "11:0: error: coupling step v_y must not be zero",
@@ -345,6 +351,24 @@ TEST_CASE("Malformed hybrid tasks give the exact message at LINE:COL") {
        {{11, "controller: {disturbance_compensation: maybe}"}},
        "11:0: error: disturbance_compensation must be true or false, not 'maybe'",
        "maybe"},
+      {"moment reference beyond the base's support",
+       {{9, "  artificial: {v_x: path-speed, v_y: 0, f_z: -10, m_x: 0.3, m_y: 0.3, w_z: 0}"}},
+       "9:0: error: in constraints.artificial the moment references reach |m| = 0.4243 "
+       "N·m at t = 0 s, more than the base can hold with f_z = -10 N (|m| ≤ r |f_z| = 0.4 "
+       "N·m for the base radius r = 0.04 m): the payload would tip",
+       "{v_x"},
+      {"moment reference beyond the support of a phase's smaller force",
+       {{11, "phases:"},
+        {12, "  - {name: slide, until: {path: end}, artificial: {f_z: -5, m_x: 0.25}}"}},
+       "12:0: error: in phase 'slide' the moment references reach |m| = 0.25 N·m at t = 0 "
+       "s, more than the base can hold with f_z = -5 N (|m| ≤ r |f_z| = 0.2 N·m for the "
+       "base radius r = 0.04 m): the payload would tip",
+       "{f_z"},
+      {"moment reference within the support with a larger base",
+       {{9, "  artificial: {v_x: path-speed, v_y: 0, f_z: -10, m_x: 0.3, m_y: 0.3, w_z: 0}"},
+        {11, "scene: {payload: {radius: 0.05}}"}},
+       "ok",
+       ""},
       {"missing robot", {{3, ""}}, "1:1: error: missing 'robot' in the task", ""},
   };
   for (const Case& c : cases) {
