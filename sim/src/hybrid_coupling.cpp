@@ -4,29 +4,26 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "taskframe/sim/moving_average.hpp"
+
 namespace taskframe::sim {
 namespace {
 
-constexpr int kAverageSteps = 10;  // 10 ms at the 1 ms control period
-
-/// max |10-step moving average of (stepped − unstepped)| over (t_from, t_to]; the average starts
-/// kAverageSteps rows before t_from, where both runs are still identical.
+/// max |10 ms moving average of (stepped − unstepped)| over (t_from, t_to]; the average starts a
+/// window before t_from, where both runs are still identical.
 double maxAveragedDifference(const HybridLog& stepped, const HybridLog& unstepped,
                              const std::string& column, double t_from, double t_to, double dt) {
   const int c = stepped.find(column), cu = unstepped.find(column);
   if (c < 0 || cu < 0) throw std::runtime_error("coupling: the log has no column " + column);
-  double largest = 0, window = 0;
-  std::vector<double> ring(kAverageSteps, 0.0);
-  int k = 0;
+  const int window = MovingAverage::samplesIn(kContactAverageWindow, dt);
+  MovingAverage average(window);
+  double largest = 0;
   const std::size_t rows = std::min(stepped.rows(), unstepped.rows());
   for (std::size_t r = 0; r < rows; ++r) {
     const double t = stepped.at(r, 0);
-    if (t <= t_from - (kAverageSteps + 0.5) * dt || t > t_to + 0.5 * dt) continue;
-    const double delta = stepped.at(r, c) - unstepped.at(r, cu);
-    window += delta - ring[k % kAverageSteps];
-    ring[k % kAverageSteps] = delta;
-    ++k;
-    if (k >= kAverageSteps) largest = std::max(largest, std::abs(window / kAverageSteps));
+    if (t <= t_from - (window + 0.5) * dt || t > t_to + 0.5 * dt) continue;
+    const double mean = average.push(stepped.at(r, c) - unstepped.at(r, cu));
+    if (average.full()) largest = std::max(largest, std::abs(mean));
   }
   return largest;
 }

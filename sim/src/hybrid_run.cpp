@@ -14,6 +14,7 @@
 #include "taskframe/kinematics/forward_kinematics.hpp"
 #include "taskframe/model/payload.hpp"
 #include "taskframe/sim/cylinder_scene.hpp"
+#include "taskframe/sim/moving_average.hpp"
 #include "taskframe/sim/replay_recorder.hpp"
 #include "taskframe/sim/robot_body.hpp"
 #include "taskframe/sim/world.hpp"
@@ -26,8 +27,6 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kPi = 3.14159265358979323846;
 /// After a contact loss the run goes on this long (s) to show the safe hold.
 constexpr double kHoldShowTime = 0.5;
-/// Samples of the moving average of the ground-truth normal force (10 ms at 1 kHz; issue 4).
-constexpr double kForceAverageWindow = 0.010;
 
 using Clock = std::chrono::steady_clock;
 /// This thread's CPU time in µs: the per-part breakdown stays meaningful on a loaded machine
@@ -230,10 +229,7 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
 
   Eigen::VectorXd q(n), qd(n), tau(n);
   result.saturated_per_joint.assign(n, 0);
-  const int average_samples = std::max(1, static_cast<int>(std::lround(kForceAverageWindow / dt)));
-  std::vector<double> fz_ring(average_samples, 0.0);
-  int fz_count = 0;
-  double fz_sum = 0;
+  MovingAverage fz_average(MovingAverage::samplesIn(kContactAverageWindow, dt));
   double hold_until = -1;
   double controller_us = 0, bullet_us = 0, sensing_us = 0, logging_us = 0;
 
@@ -318,10 +314,7 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
     wrench_task << R_wt.transpose() * contact.force_world, R_wt.transpose() * contact.moment_world;
     const Eigen::Isometry3d T_world_payload = scene.payloadPose();
     const double tilt = std::acos(std::clamp(T_world_payload.linear()(2, 2), -1.0, 1.0));
-    fz_sum += wrench_task[2] - fz_ring[fz_count % average_samples];
-    fz_ring[fz_count % average_samples] = wrench_task[2];
-    ++fz_count;
-    const double fz_avg = fz_sum / std::min(fz_count, average_samples);
+    const double fz_avg = fz_average.push(wrench_task[2]);
     const double t4 = cpuMicroseconds();
 
     log.beginRow();
