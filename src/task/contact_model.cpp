@@ -6,6 +6,10 @@
 
 namespace taskframe::task {
 
+bool isPlaneContact(ContactType type) {
+  return type == ContactType::kFaceOnPlane || type == ContactType::kPointOnPlane;
+}
+
 std::string_view contactName(ContactType type) {
   switch (type) {
     case ContactType::kNone:

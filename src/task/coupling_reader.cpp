@@ -1,19 +1,15 @@
 // Reader of `coupling:` (coupling_request.hpp).
-#include <algorithm>
-#include <cmath>
-#include <sstream>
+#include <array>
+#include <optional>
+#include <string>
 
+#include "base_support.hpp"
+#include "number_text.hpp"
 #include "taskframe/task/coupling_request.hpp"
 #include "taskframe/task/hybrid_task.hpp"
 
 namespace taskframe::task {
 namespace {
-
-std::string str(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
 
 const Phase& phaseToStep(const yaml::Reader& r, const YAML::Node& node, const HybridTask& task,
                          std::string& name) {
@@ -67,9 +63,8 @@ CouplingRequest readCouplingRequest(const yaml::Reader& r, const YAML::Node& nod
     if (c.step[i]) r.fail(kv.first, "coupling steps: " + key + " is given twice");
     const double step = r.number(kv.second, "coupling step " + key);
     if (step == 0) r.fail(kv.second, "coupling step " + key + " must not be zero");
-    const bool plane = task.contact.type == ContactType::kFaceOnPlane ||
-                       task.contact.type == ContactType::kPointOnPlane;
-    if (plane && q->quantity == Quantity::kWrench && q->axis == Axis::kZ) {
+    if (isPlaneContact(task.contact.type) && q->quantity == Quantity::kWrench &&
+        q->axis == Axis::kZ) {
       double lo = 0, hi = 0;
       const double horizon =
           phase.nominal_duration > 0 ? phase.nominal_duration : task.settings.sim.duration;
@@ -82,27 +77,23 @@ CouplingRequest readCouplingRequest(const yaml::Reader& r, const YAML::Node& nod
     }
     c.step[i] = step;
   }
-  // A moment step must stay inside the base's support with the least pressing normal force of
-  // the phase (|m| ≤ r |f_z|, as the task's own references; one step at a time).
-  if (task.contact.type == ContactType::kFaceOnPlane &&
-      phase.artificial[index(Axis::kZ)].quantity == Quantity::kWrench) {
+  // A moment step must keep the phase's references inside the base's support (one step at a
+  // time, as the run makes them).
+  if (task.contact.type == ContactType::kFaceOnPlane) {
     const double horizon =
         phase.nominal_duration > 0 ? phase.nominal_duration : task.settings.sim.duration;
-    double fz_lo = 0, fz_hi = 0;
-    phase.artificial[index(Axis::kZ)].reference.range(horizon, 0, task.path_speed.speed, fz_lo,
-                                                      fz_hi);
-    const double limit = task.settings.scene.payload.radius * std::abs(fz_hi);
     for (const Axis axis : {Axis::kRx, Axis::kRy}) {
       const int i = index(axis);
       if (!c.step[i] || phase.artificial[i].quantity != Quantity::kWrench) continue;
-      double lo = 0, hi = 0;
-      phase.artificial[i].reference.range(horizon, 0, task.path_speed.speed, lo, hi);
-      const double reach = std::max(std::abs(lo + *c.step[i]), std::abs(hi + *c.step[i]));
-      if (reach > limit) {
+      std::array<double, kAxisCount> offset{};
+      offset[i] = *c.step[i];
+      const std::optional<SupportExcess> e = momentSupportExcess(
+          phase.artificial, task.settings.scene.payload.radius, horizon, offset);
+      if (e) {
         const std::string key(quantityName(Quantity::kWrench, axis));
         r.fail(steps[key], "coupling step " + key + " = " + str(*c.step[i]) +
-                               " N·m takes the moment to " + str(reach) +
-                               " N·m, more than the base holds (r |f_z| = " + str(limit) +
+                               " N·m takes the moment to " + str(e->moment) +
+                               " N·m, more than the base holds (r |f_z| = " + str(e->limit) +
                                " N·m): the payload would tip");
       }
     }

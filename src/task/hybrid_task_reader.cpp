@@ -9,6 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "base_support.hpp"
+#include "number_text.hpp"
 #include "taskframe/model/robot_reader.hpp"
 #include "taskframe/task/hybrid_task.hpp"
 
@@ -16,13 +18,6 @@ namespace taskframe::task {
 namespace {
 
 using yaml::Reader;
-
-std::string str(double v) {
-  std::ostringstream os;
-  os.precision(12);
-  os << v;
-  return os.str();
-}
 
 std::string vecStr(const Eigen::Vector3d& v) {
   return "[" + str(v.x()) + ", " + str(v.y()) + ", " + str(v.z()) + "]";
@@ -37,10 +32,6 @@ std::string written(const YAML::Node& n) {
   if (n.IsScalar()) return n.Scalar();
   if (n.IsMap() && n.size() == 1) return "{" + n.begin()->first.Scalar() + ": …}";
   return n.IsSequence() ? "[…]" : "{…}";
-}
-
-bool isPlaneContact(ContactType t) {
-  return t == ContactType::kFaceOnPlane || t == ContactType::kPointOnPlane;
 }
 
 // --- contact
@@ -468,33 +459,20 @@ struct ArtificialContext {
   double support_radius = 0;
 };
 
-/// On a face in full contact with a plane the contact can hold a moment about the face's centre
-/// only while the centre of pressure stays on the face: |m| ≤ r |f_z| (a disc of radius r);
-/// beyond it the payload tips. Checked every 1 ms over the horizon on the written references.
+/// The moment references must stay inside the base's support (base_support.hpp).
 void checkMomentsSupported(const Reader& r, const YAML::Node& at,
                            const std::array<ArtificialConstraint, kAxisCount>& a,
                            const ArtificialContext& ctx) {
-  const auto force = [&](Axis axis) { return a[index(axis)].quantity == Quantity::kWrench; };
-  if (ctx.support_radius <= 0 || !ctx.in_contact || !force(Axis::kZ)) return;
-  if (!force(Axis::kRx) && !force(Axis::kRy)) return;
-  const auto value = [&](Axis axis, double t) {
-    return force(axis) ? a[index(axis)].reference.value(t) : 0.0;
-  };
-  const int samples = static_cast<int>(std::ceil(ctx.horizon / 1e-3));
-  for (int k = 0; k <= samples; ++k) {
-    const double t = std::min(ctx.horizon, k * 1e-3);
-    const double m = std::hypot(value(Axis::kRx, t), value(Axis::kRy, t));
-    const double limit = ctx.support_radius * std::abs(value(Axis::kZ, t));
-    if (m > limit + 1e-12) {
-      std::ostringstream o;
-      o << std::setprecision(4) << "in " << ctx.where << " the moment references reach |m| = " << m
-        << " N·m at t = " << t
-        << " s, more than the base can hold with f_z = " << value(Axis::kZ, t)
-        << " N (|m| ≤ r |f_z| = " << limit << " N·m for the base radius r = " << ctx.support_radius
-        << " m): the payload would tip";
-      r.fail(at, o.str());
-    }
-  }
+  if (ctx.support_radius <= 0 || !ctx.in_contact) return;
+  const std::optional<SupportExcess> e = momentSupportExcess(a, ctx.support_radius, ctx.horizon);
+  if (!e) return;
+  std::ostringstream o;
+  o << std::setprecision(4) << "in " << ctx.where
+    << " the moment references reach |m| = " << e->moment << " N·m at t = " << e->t
+    << " s, more than the base can hold with f_z = " << e->normal_force
+    << " N (|m| ≤ r |f_z| = " << e->limit << " N·m for the base radius r = " << ctx.support_radius
+    << " m): the payload would tip";
+  r.fail(at, o.str());
 }
 
 /// Reads one artificial map. `base` (for phases) supplies the axes the map does not write.

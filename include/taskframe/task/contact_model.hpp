@@ -25,6 +25,9 @@ enum class ContactType {
 /// Name in files: "face-on-plane", "point-on-plane", "peg-in-hole", "revolute-crank", "free".
 std::string_view contactName(ContactType type);
 std::optional<ContactType> parseContactType(std::string_view name);
+/// A contact with a plane whose normal is the task frame's z (face-on-plane, point-on-plane): it
+/// can only push, f_z ≤ 0.
+bool isPlaneContact(ContactType type);
 
 struct ContactModel {
   ContactType type = ContactType::kNone;
