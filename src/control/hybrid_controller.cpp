@@ -219,11 +219,12 @@ const Vector6d& HybridController::step(const Eigen::VectorXd& q, const Eigen::Ve
   const Vector6d wrench_world = contactWrenchWorld(sensor - bias_sensor_, accel_world_);
   if (!filter_primed_) {
     wrench_filtered_ = wrench_world;
-    disturbance_world_ = wrench_world;
+    disturbance_force_world_ = wrench_world.head<3>();
     filter_primed_ = true;
   } else {
     wrench_filtered_ += filter_alpha_ * (wrench_world - wrench_filtered_);
-    disturbance_world_ += disturbance_alpha_ * (wrench_world - disturbance_world_);
+    disturbance_force_world_ +=
+        disturbance_alpha_ * (wrench_world.head<3>() - disturbance_force_world_);
   }
   state_.wrench_task_raw.noalias() = A.transpose() * wrench_world;
   state_.wrench_task.noalias() = A.transpose() * wrench_filtered_;
@@ -338,7 +339,7 @@ const Vector6d& HybridController::step(const Eigen::VectorXd& q, const Eigen::Ve
     // (disturbance_filter_hz), a trade of rejection speed against noise (docs/hybrid-control.md).
     Vector6d wrench_task = F_star;
     if (command.in_contact && gains_.disturbance_compensation) {
-      const Eigen::Vector3d force_task = R_wt.transpose() * disturbance_world_.head<3>();
+      const Eigen::Vector3d force_task = R_wt.transpose() * disturbance_force_world_;
       for (int i = 0; i < 3; ++i)
         if (!command.force[i]) wrench_task[i] = force_task[i];
     }

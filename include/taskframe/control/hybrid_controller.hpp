@@ -148,7 +148,7 @@ class HybridController {
   Eigen::Matrix3d R_desired_;
   Vector6d integral_ = Vector6d::Zero();
   Vector6d wrench_filtered_ = Vector6d::Zero();
-  Vector6d disturbance_world_ = Vector6d::Zero();  // for disturbance_compensation, W
+  Eigen::Vector3d disturbance_force_world_ = Eigen::Vector3d::Zero();  // its own low-pass, W
   bool filter_primed_ = false;
   Vector6d bias_sensor_ = Vector6d::Zero();
   Vector6d bias_sum_ = Vector6d::Zero();
