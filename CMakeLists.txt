@@ -31,6 +31,7 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Math's normal quantile (campaign designs)
 find_package(PkgConfig REQUIRED)
 # Debian's bullet-float64 module links the double-precision libraries and defines
 # BT_USE_DOUBLE_PRECISION (a plain find_package(Bullet) would give single precision).
@@ -40,7 +41,7 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 file(GLOB_RECURSE taskframe_sources CONFIGURE_DEPENDS src/*.cpp)
 add_library(taskframe_core ${taskframe_sources})
 target_include_directories(taskframe_core PUBLIC include PRIVATE src)
-target_link_libraries(taskframe_core PUBLIC Eigen3::Eigen yaml-cpp)
+target_link_libraries(taskframe_core PUBLIC Eigen3::Eigen yaml-cpp PRIVATE Boost::headers)
 
 # The Bullet backend: the plant.
 file(GLOB_RECURSE taskframe_sim_sources CONFIGURE_DEPENDS sim/*.cpp)

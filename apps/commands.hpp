@@ -2,6 +2,7 @@
 /// @file The `taskframe` subcommands (docs/design.md, "Command line"). Each lives in its own file.
 
 #include <filesystem>
+#include <functional>
 #include <string>
 
 #include "json.hpp"
@@ -35,6 +36,22 @@ void writeSummary(const RunOptions& options, const std::filesystem::path& dir, c
 using Runner = int (*)(const yaml::Reader& reader, const RunOptions& options);
 /// A task kind's checker for `taskframe check`: validates and prints what it derived.
 using Checker = int (*)(const yaml::Reader& reader);
+/// A task kind's reader alone: throws yaml::SpecError where the file is invalid, prints nothing.
+using Validator = void (*)(const yaml::Reader& reader);
+
+/// One task kind of `taskframe run` and `taskframe check` (apps/task_kinds.cpp).
+struct TaskKind {
+  const char* name;
+  Runner run;
+  Checker check;
+  Validator validate;
+};
+/// The kind named by the root's `kind:` key; a SpecError at it when there is no such kind.
+const TaskKind& findKind(const yaml::Reader& reader);
+
+/// Runs `body` as the command line runs a command: a yaml::SpecError is printed and gives
+/// kExitBadInput, any other exception `taskframe: error: …` and kExitRunFailed.
+int exitCodeOf(const std::function<int()>& body);
 
 int runCommand(const RunOptions& options);
 int checkCommand(const std::filesystem::path& file);

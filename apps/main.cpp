@@ -4,7 +4,7 @@
 
 #include "commands.hpp"
 #include "report.hpp"
-#include "taskframe/yaml/spec_error.hpp"
+#include "sweep.hpp"
 
 int main(int argc, char** argv) {
   using namespace taskframe::app;
@@ -12,7 +12,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   std::string file;
-  auto* check = app.add_subcommand("check", "validate a task or robot file and print what it derives");
+  auto* check =
+      app.add_subcommand("check", "validate a task or robot file and print what it derives");
   check->add_option("FILE", file, "task or robot YAML file")->required();
 
   RunOptions run_options;
@@ -32,7 +33,8 @@ int main(int argc, char** argv) {
   std::string schema_kind, schema_out;
   auto* schema = app.add_subcommand("schema", "print the JSON Schema of the task and robot files");
   schema->add_option("KIND", schema_kind, "one file kind (hybrid, robot, ...); default: all");
-  schema->add_option("--out", schema_out, "write taskframe.schema.json and <kind>.schema.json here");
+  schema->add_option("--out", schema_out,
+                     "write taskframe.schema.json and <kind>.schema.json here");
 
   std::string q, qd;
   bool json = false;
@@ -42,6 +44,31 @@ int main(int argc, char** argv) {
   dynamics->add_option("--qd", qd, "joint velocities, comma-separated (default 0)");
   dynamics->add_flag("--json", json, "print JSON with keys M (rows), c, g");
 
+  SweepOptions sweep_options;
+  auto* sweep = app.add_subcommand(
+      "sweep",
+      "run a campaign's samples (kind: campaign) in parallel, on a Slurm cluster, or a shard");
+  sweep->add_option("FILE", sweep_options.file, "campaign YAML file");
+  sweep->add_option("--jobs", sweep_options.jobs,
+                    "samples at once (default: the cores); with --slurm: the array's elements");
+  sweep->add_option("--out", sweep_options.out_dir, "campaign folder (default out/<name>/)");
+  sweep->add_option("--shard", sweep_options.shard, "run only part I of K (I/K, 1 <= I <= K)");
+  sweep->add_option("--sample", sweep_options.sample, "run only sample K, with the run's output");
+  sweep->add_flag(
+      "--keep-logs", sweep_options.keep_logs,
+      "keep every sample's log.csv and replay.json (default: the failed samples' only)");
+  sweep->add_flag("--slurm", sweep_options.slurm,
+                  "write DIR/job.sbatch (a job array) and submit it");
+  sweep->add_option("--partition", sweep_options.partition, "Slurm partition (with --slurm)");
+  sweep->add_option("--time", sweep_options.time_limit,
+                    "Slurm time limit per element (with --slurm)");
+  sweep->add_flag("--dry-run", sweep_options.dry_run,
+                  "with --slurm: write and print, do not submit");
+  std::string collect_dir;
+  auto* collect =
+      sweep->add_subcommand("collect", "merge a campaign folder's samples into its results");
+  collect->add_option("DIR", collect_dir, "campaign folder")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -49,7 +76,7 @@ int main(int argc, char** argv) {
     return code == 0 ? kExitOk : kExitBadInput;
   }
 
-  try {
+  return exitCodeOf([&] {
     if (*check) return checkCommand(file);
     if (*run) {
       run_options.file = file;
@@ -59,12 +86,8 @@ int main(int argc, char** argv) {
     if (*dynamics) return dynamicsCommand(file, q, qd, json);
     if (*schema) return schemaCommand(schema_kind, schema_out);
     if (*report) return reportCommand(report_dir);
-  } catch (const taskframe::yaml::SpecError& e) {
-    std::cerr << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "taskframe: error: " << e.what() << "\n";
-    return kExitRunFailed;
-  }
-  return kExitBadInput;
+    if (*collect) return collectCommand(collect_dir);
+    if (*sweep) return sweepCommand(sweep_options);
+    return static_cast<int>(kExitBadInput);
+  });
 }

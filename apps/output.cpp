@@ -12,7 +12,20 @@ std::filesystem::path outputDir(const RunOptions& options, const std::string& na
   return dir;
 }
 
-void writeSummary(const RunOptions& options, const std::filesystem::path& dir, const Json& summary) {
+int exitCodeOf(const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const yaml::SpecError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "taskframe: error: " << e.what() << "\n";
+    return kExitRunFailed;
+  }
+}
+
+void writeSummary(const RunOptions& options, const std::filesystem::path& dir,
+                  const Json& summary) {
   const std::string text = summary.dump();
   std::ofstream(dir / "summary.json") << text << "\n";
   if (options.json) std::cout << text << "\n";

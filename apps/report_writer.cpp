@@ -90,6 +90,21 @@ std::vector<std::filesystem::path> otherCsvFiles(const std::filesystem::path& di
   return files;
 }
 
+/// The numbers of a campaign folder's samples that have a report.html.
+std::vector<std::size_t> campaignSampleReports(const std::filesystem::path& dir) {
+  std::vector<std::size_t> numbers;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(dir / "samples", error)) {
+    const std::string name = entry.path().filename().string();
+    if (name.find_first_not_of("0123456789") == std::string::npos &&
+        std::filesystem::exists(entry.path() / "report.html")) {
+      numbers.push_back(std::stoul(name));
+    }
+  }
+  std::sort(numbers.begin(), numbers.end());
+  return numbers;
+}
+
 std::string utcNow() {
   const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   std::tm tm{};
@@ -116,21 +131,32 @@ std::filesystem::path writeReport(const std::filesystem::path& dir, std::optiona
     throw std::runtime_error(dir.string() + ": not a run folder");
   }
   const std::optional<std::string> summary = readFile(dir / "summary.json");
-  const std::optional<std::string> log = readFile(dir / "log.csv");
-  const std::optional<std::string> replay = readFile(dir / "replay.json");
+  const bool campaign = std::filesystem::exists(dir / "campaign.json");
+  const std::optional<std::string> log = campaign ? std::nullopt : readFile(dir / "log.csv");
+  const std::optional<std::string> replay = campaign ? std::nullopt : readFile(dir / "replay.json");
 
   Json meta = Json::object();
   meta["dir"] =
       dir.filename().empty() ? dir.parent_path().filename().string() : dir.filename().string();
   meta["generated"] = utcNow();
   if (exit_code) meta["exit_code"] = *exit_code;
+  std::string data;
+  if (campaign) {
+    // A campaign folder (taskframe sweep): its results and the samples that have a run report.
+    meta["campaign"] = true;
+    Json reports{Json::Array{}};
+    for (std::size_t n : campaignSampleReports(dir)) reports.push(static_cast<double>(n));
+    meta["reports"] = reports;
+    if (const std::optional<std::string> results = readFile(dir / "results.csv")) {
+      data += block("tf-results", "text/csv", *results);
+    }
+  }
   Json missing{Json::Array{}};
   if (!summary) missing.push("summary.json");
-  if (!log) missing.push("log.csv");
-  if (!replay) missing.push("replay.json");
+  if (!campaign && !log) missing.push("log.csv");
+  if (!campaign && !replay) missing.push("replay.json");
   meta["missing"] = missing;
 
-  std::string data;
   if (log) {
     const DecimatedLog decimated = decimateLog(*log, kMaxLogRows);
     meta["log_rows"] = static_cast<double>(decimated.rows);
@@ -138,7 +164,8 @@ std::filesystem::path writeReport(const std::filesystem::path& dir, std::optiona
     data += block("tf-log", "text/csv", decimated.csv);
   }
   int csv_index = 0;
-  for (const std::filesystem::path& file : otherCsvFiles(dir)) {
+  for (const std::filesystem::path& file :
+       campaign ? std::vector<std::filesystem::path>{} : otherCsvFiles(dir)) {
     const std::optional<std::string> csv = readFile(file);
     if (!csv) continue;
     const std::string name = file.filename().string();

@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(cmake g++ make pkg-config libeigen3-dev libbullet-dev libbullet-extras-dev libyaml-cpp-dev
-  catch2 libcli11-dev libbenchmark-dev liborocos-kdl-dev python3 python3-jsonschema
+  catch2 libcli11-dev libbenchmark-dev liborocos-kdl-dev libboost-math-dev python3 python3-jsonschema
   chromium)  # chromium: the run report's browser test
 # The run report page is bundled with Node.js and npm; Debian's only when there is no node.
 command -v node >/dev/null || packages+=(nodejs npm)

@@ -4,9 +4,16 @@ import { loadRunData } from './data.js';
 import { renderSummary, renderFiles } from './summary.js';
 import { renderPlots } from './plots.js';
 import { renderReplay } from './replay.js';
+import { renderCampaign, loadCampaignResults } from './campaign.js';
 
 function start() {
   const data = loadRunData();
+  if (data.meta.campaign) {
+    data.results = loadCampaignResults(data.problems);
+    renderCampaign(data);
+    document.body.dataset.ready = 'true';
+    return;
+  }
   const summary_view = renderSummary(data);
   renderFiles(data);
   // The replay first: the plots' grid width depends on the page's final layout.

@@ -14,8 +14,8 @@ SpecError::SpecError(Mark mark, std::string message)
       mark_(std::move(mark)),
       message_(std::move(message)) {}
 
-Reader::Reader(YAML::Node root, std::filesystem::path path)
-    : root_(std::move(root)), path_(std::move(path)) {}
+Reader::Reader(YAML::Node root, std::filesystem::path path, std::filesystem::path base_dir)
+    : root_(std::move(root)), path_(std::move(path)), base_dir_(std::move(base_dir)) {}
 
 namespace {
 
@@ -51,12 +51,15 @@ Reader Reader::load(const std::filesystem::path& file) {
   std::stringstream text;
   text << in.rdbuf();
   return parse(text.str(), file.string(),
-               [&](YAML::Node root) { return Reader(std::move(root), file); });
+               [&](YAML::Node root) { return Reader(std::move(root), file, file.parent_path()); });
 }
 
-Reader Reader::fromString(const std::string& text, const std::string& file_name) {
+Reader Reader::fromString(const std::string& text, const std::string& file_name,
+                          std::optional<std::filesystem::path> base_dir) {
+  const std::filesystem::path dir =
+      base_dir ? *base_dir : std::filesystem::path(file_name).parent_path();
   return parse(text, file_name,
-               [&](YAML::Node root) { return Reader(std::move(root), file_name); });
+               [&](YAML::Node root) { return Reader(std::move(root), file_name, dir); });
 }
 
 Mark Reader::mark(const YAML::Node& node) const { return markFrom(path_.string(), node.Mark()); }
@@ -202,7 +205,8 @@ std::vector<Eigen::VectorXd> Reader::points(const YAML::Node& node, std::string_
 Eigen::Isometry3d Reader::pose(const YAML::Node& node, std::string_view what) const {
   expectKeys(node, what, {"xyz", "rpy"});
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  if (auto xyz = optional(node, "xyz")) pose.translation() = vector3(*xyz, std::string(what) + " xyz");
+  if (auto xyz = optional(node, "xyz"))
+    pose.translation() = vector3(*xyz, std::string(what) + " xyz");
   if (auto rpy = optional(node, "rpy")) {
     pose.linear() = rotationFromRpy(vector3(*rpy, std::string(what) + " rpy"));
   }
@@ -211,7 +215,7 @@ Eigen::Isometry3d Reader::pose(const YAML::Node& node, std::string_view what) co
 
 std::filesystem::path Reader::relativePath(const YAML::Node& node, std::string_view what) const {
   const std::filesystem::path written = string(node, what);
-  return written.is_absolute() ? written : path_.parent_path() / written;
+  return written.is_absolute() ? written : base_dir_ / written;
 }
 
 Eigen::Matrix3d rotationFromRpy(const Eigen::Vector3d& rpy) {

@@ -23,7 +23,9 @@ class Reader {
   /// Parses `file`; a missing file or a syntax error throws SpecError with the parser's position.
   static Reader load(const std::filesystem::path& file);
   /// Parses `text` as if it were the contents of `file_name` (for tests and embedded specs).
-  static Reader fromString(const std::string& text, const std::string& file_name);
+  /// Paths written in it are relative to `base_dir` (default: the folder of `file_name`).
+  static Reader fromString(const std::string& text, const std::string& file_name,
+                           std::optional<std::filesystem::path> base_dir = std::nullopt);
 
   const YAML::Node& root() const { return root_; }
   const std::filesystem::path& path() const { return path_; }
@@ -63,13 +65,14 @@ class Reader {
   /// `{xyz: [..], rpy: [..]}`, both optional (zero); rpy is roll-pitch-yaw about fixed x, y, z:
   /// R = Rz(yaw) Ry(pitch) Rx(roll) (the URDF convention).
   Eigen::Isometry3d pose(const YAML::Node& node, std::string_view what) const;
-  /// A path written in this file, made relative to the file's folder.
+  /// A path written in this file, made relative to the file's folder (or fromString's base_dir).
   std::filesystem::path relativePath(const YAML::Node& node, std::string_view what) const;
 
  private:
-  Reader(YAML::Node root, std::filesystem::path path);
+  Reader(YAML::Node root, std::filesystem::path path, std::filesystem::path base_dir);
   YAML::Node root_;
   std::filesystem::path path_;
+  std::filesystem::path base_dir_;  ///< where relative paths start
 };
 
 /// R = Rz(yaw) Ry(pitch) Rx(roll).
