@@ -42,3 +42,11 @@ if(TARGET test_report AND TASKFRAME_REPORT_NODE_MODULES AND TASKFRAME_CHROMIUM)
 elseif(TARGET test_report)
   message(WARNING "taskframe: no node/npm or chromium: the report's browser test is skipped")
 endif()
+
+# The one-node Slurm cluster the campaign tests run on (tests/campaign/slurm_cluster.sh): start it,
+# run a job array and a job depending on it, stop, restart. A script: it needs no build. Skipped
+# (reported as such) when Slurm or munge is not installed; one Slurm test at a time.
+add_test(NAME "campaign: slurm cluster"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign/slurm_smoke_test.sh)
+set_tests_properties("campaign: slurm cluster" PROPERTIES
+  LABELS slurm TIMEOUT 180 RESOURCE_LOCK slurm SKIP_REGULAR_EXPRESSION "^skipped: ")
