@@ -8,7 +8,8 @@ cd "$(dirname "$0")/.."
 
 packages=(cmake g++ make pkg-config libeigen3-dev libbullet-dev libbullet-extras-dev libyaml-cpp-dev
   catch2 libcli11-dev libbenchmark-dev liborocos-kdl-dev python3 python3-jsonschema
-  chromium)  # chromium: the run report's browser test
+  chromium  # chromium: the run report's browser test
+  slurm-wlm munge)  # the campaign tests' one-node Slurm cluster (tests/campaign/slurm_cluster.sh)
 # The run report page is bundled with Node.js and npm; Debian's only when there is no node.
 command -v node >/dev/null || packages+=(nodejs npm)
 missing=()
@@ -19,8 +20,20 @@ if ((${#missing[@]})); then
   echo "installing: ${missing[*]}"
   sudo_cmd=()
   [[ $(id -u) -eq 0 ]] || sudo_cmd=(sudo)
+  # Packages start their services on installation (invoke-rc.d), munge's and Slurm's too: the
+  # tests start their own daemons, and without systemd or a config in /etc/slurm the packages'
+  # would only linger or fail, failing the installation. While apt-get runs, a policy-rc.d (the
+  # Debian way to say "start no service") forbids them, unless one is in place (containers).
+  policy=/usr/sbin/policy-rc.d own_policy=0
+  if [[ ! -e $policy ]]; then
+    own_policy=1
+    trap '"${sudo_cmd[@]}" rm -f "$policy"' EXIT  # also when apt-get fails
+    printf '#!/bin/sh\nexit 101\n' | "${sudo_cmd[@]}" tee "$policy" >/dev/null
+    "${sudo_cmd[@]}" chmod 0755 "$policy"
+  fi
   "${sudo_cmd[@]}" apt-get update -qq
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  if ((own_policy)); then "${sudo_cmd[@]}" rm -f "$policy"; trap - EXIT; fi
 fi
 
 build_dir=${BUILD_DIR:-build}
