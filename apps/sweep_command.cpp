@@ -134,8 +134,9 @@ void validateText(const PreparedCampaign& prepared, const std::string& text) {
 
 void probe(const PreparedCampaign& prepared, const Parameter& p) {
   for (const auto& [value, note] : probeValues(p.law)) {
+    const std::string text = withOneValue(prepared, p, value);  // a SpecError at the key path
     try {
-      validateText(prepared, withOneValue(prepared, p, value));
+      validateText(prepared, text);
     } catch (const yaml::SpecError& e) {
       throw yaml::SpecError(p.law_mark, "with " + p.key_path + " = " + value.text + note +
                                             " the task is invalid: " + e.message());

@@ -110,6 +110,8 @@ class SchemaWalker {
     } else if (const YAML::Node items = schema["items"];
                items && !key.empty() && key.find_first_not_of("0123456789") == std::string::npos) {
       walk(items, path, at + 1, out, depth + 1);
+    } else if (!schema["properties"] && !schema["items"] && !schema["additionalProperties"]) {
+      out.push_back(Leaf{});  // a free-form map or list: the kind's reader is the check
     }
   }
 

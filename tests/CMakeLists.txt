@@ -50,3 +50,10 @@ add_test(NAME "campaign: slurm cluster"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign/slurm_smoke_test.sh)
 set_tests_properties("campaign: slurm cluster" PROPERTIES
   LABELS slurm TIMEOUT 180 RESOURCE_LOCK slurm SKIP_REGULAR_EXPRESSION "^skipped: ")
+
+# `taskframe sweep --slurm` on that cluster: the collected results equal a local sweep's.
+add_test(NAME "campaign: slurm sweep"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign/slurm_sweep_test.sh $<TARGET_FILE:taskframe>
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties("campaign: slurm sweep" PROPERTIES
+  LABELS slurm TIMEOUT 300 RESOURCE_LOCK slurm SKIP_REGULAR_EXPRESSION "^skipped: ")
