@@ -8,5 +8,7 @@ foreach(source ${bench_sources})
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE taskframe_sim benchmark::benchmark ${orocos_kdl_LIBRARIES})
   target_include_directories(${name} PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-  target_compile_definitions(${name} PRIVATE TASKFRAME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(${name} PRIVATE TASKFRAME_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             TASKFRAME_BINARY="$<TARGET_FILE:taskframe>")
+  add_dependencies(${name} taskframe)
 endforeach()

@@ -53,6 +53,8 @@ TEST_CASE("Every task and robot file validates against `taskframe schema`") {
   std::vector<fs::path> files = yamlFiles(kSource / "tasks");
   const auto robots = yamlFiles(kSource / "tasks" / "robots");
   files.insert(files.end(), robots.begin(), robots.end());
+  const auto campaigns = yamlFiles(kSource / "tasks" / "campaigns");
+  files.insert(files.end(), campaigns.begin(), campaigns.end());
   REQUIRE(files.size() >= 7);
   CHECK(validate(dir, files) == 0);
 
