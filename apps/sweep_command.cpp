@@ -394,23 +394,41 @@ PreparedCampaign prepareCampaign(const std::filesystem::path& file) {
 // `taskframe check` and `taskframe run` of a campaign file (apps/task_kinds.cpp).
 void validateCampaign(const yaml::Reader& reader) { (void)prepareCampaign(reader.path()); }
 
+namespace {
+
+/// A law in words, for `taskframe check`.
+std::string describeLaw(const campaign::Distribution& law) {
+  using Kind = campaign::Distribution::Kind;
+  const auto n = [](double x) { return task::formatNumber(x); };
+  switch (law.kind) {
+    case Kind::kUniform:
+      return "uniform on [" + n(law.lo) + ", " + n(law.hi) + "]";
+    case Kind::kLogUniform:
+      return "log-uniform on [" + n(law.lo) + ", " + n(law.hi) + "]";
+    case Kind::kNormal:
+      return "normal, mean " + n(law.mean) + ", sd " + n(law.sd) + ", on [" + n(law.lo) + ", " +
+             n(law.hi) + "]";
+    case Kind::kValues:
+    case Kind::kRange: {
+      std::string out;
+      for (const Value& v : law.discreteValues()) out += (out.empty() ? "" : ", ") + v.text;
+      return "one of " + out;
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
 int checkCampaign(const yaml::Reader& reader) {
   const PreparedCampaign p = prepareCampaign(reader.path());
   const char* designs[] = {"grid", "random", "latin-hypercube"};
   std::cout << reader.path().string() << ": campaign '" << p.campaign.name << "' over "
-            << p.campaign.base.filename().string() << " (kind " << p.kind->name
-            << "): " << designs[static_cast<int>(p.campaign.design)] << ", " << p.samples.size()
+            << p.campaign.base.filename().string() << " (kind " << p.kind->name << "): "
+            << designs[static_cast<int>(p.campaign.design)] << ", " << p.samples.size()
             << " samples: ok\n";
   for (const Parameter& param : p.campaign.parameters) {
-    const std::vector<Value> ends =
-        probeValues(param.law).size() == 2 && !param.law.isDiscrete()
-            ? std::vector<Value>{probeValues(param.law)[0].first, probeValues(param.law)[1].first}
-            : param.law.discreteValues();
-    std::cout << "  " << param.key_path << ": ";
-    for (std::size_t i = 0; i < ends.size(); ++i) {
-      std::cout << (i == 0 ? "" : param.law.isDiscrete() ? ", " : " .. ") << ends[i].text;
-    }
-    std::cout << "\n";
+    std::cout << "  " << param.key_path << ": " << describeLaw(param.law) << "\n";
   }
   return kExitOk;
 }

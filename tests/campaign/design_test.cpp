@@ -3,7 +3,10 @@
 #include <catch2/catch.hpp>
 #include <boost/math/distributions/normal.hpp>
 #include <cmath>
+#include <algorithm>
+#include <map>
 #include <set>
+#include <vector>
 
 #include "taskframe/campaign/campaign_reader.hpp"
 #include "taskframe/campaign/design.hpp"
@@ -63,14 +66,22 @@ TEST_CASE("A Latin hypercube puts exactly one sample in each stratum of every pa
       default: return (boost::math::cdf(normal, x) - c0) / (1 - c0);  // truncated at 0
     }
   };
+  std::vector<std::vector<int>> order(3);
   for (int d = 0; d < 3; ++d) {
     std::set<int> strata;
-    for (const auto& s : samples) strata.insert(static_cast<int>(std::floor(F(d, number(s[d])) * n)));
+    for (const auto& s : samples) {
+      strata.insert(static_cast<int>(std::floor(F(d, number(s[d])) * n)));
+      order[d].push_back(static_cast<int>(std::floor(F(d, number(s[d])) * n)));
+    }
     INFO("parameter " << d);
     CHECK(strata.size() == static_cast<std::size_t>(n));
     CHECK(*strata.begin() == 0);
     CHECK(*strata.rbegin() == n - 1);
   }
+  // Each parameter has its own permutation of the strata (not the samples' order, nor another's).
+  CHECK(order[0] != order[1]);
+  CHECK(order[1] != order[2]);
+  CHECK(!std::is_sorted(order[0].begin(), order[0].end()));
   // A discrete law of 4 values over 64 strata: each value exactly 16 times.
   std::map<std::string, int> count;
   for (const auto& s : samples) ++count[s[3].text];
