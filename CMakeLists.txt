@@ -11,10 +11,18 @@ endif()
 option(TASKFRAME_WERROR "Treat warnings as errors" OFF)
 option(TASKFRAME_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TASKFRAME_BENCH "Build the benchmarks in bench/" ON)
+option(TASKFRAME_FUZZ "Build only the library and the fuzz targets in fuzz/ (clang, libFuzzer)" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(TASKFRAME_WERROR)
   add_compile_options(-Werror)
+endif()
+if(TASKFRAME_FUZZ)
+  # Coverage for libFuzzer in everything the targets link, and the sanitizers that make a
+  # memory or arithmetic error a finding.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined -g -O1)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 if(TASKFRAME_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -42,6 +50,10 @@ file(GLOB_RECURSE taskframe_sources CONFIGURE_DEPENDS src/*.cpp)
 add_library(taskframe_core ${taskframe_sources})
 target_include_directories(taskframe_core PUBLIC include PRIVATE src)
 target_link_libraries(taskframe_core PUBLIC Eigen3::Eigen yaml-cpp PRIVATE Boost::headers)
+if(TASKFRAME_FUZZ)
+  add_subdirectory(fuzz)
+  return()  # the fuzz build is the library and its fuzz targets only
+endif()
 
 # The Bullet backend: the plant.
 file(GLOB_RECURSE taskframe_sim_sources CONFIGURE_DEPENDS sim/*.cpp)

@@ -424,8 +424,8 @@ int checkCampaign(const yaml::Reader& reader) {
   const PreparedCampaign p = prepareCampaign(reader.path());
   const char* designs[] = {"grid", "random", "latin-hypercube"};
   std::cout << reader.path().string() << ": campaign '" << p.campaign.name << "' over "
-            << p.campaign.base.filename().string() << " (kind " << p.kind->name << "): "
-            << designs[static_cast<int>(p.campaign.design)] << ", " << p.samples.size()
+            << p.campaign.base.filename().string() << " (kind " << p.kind->name
+            << "): " << designs[static_cast<int>(p.campaign.design)] << ", " << p.samples.size()
             << " samples: ok\n";
   for (const Parameter& param : p.campaign.parameters) {
     std::cout << "  " << param.key_path << ": " << describeLaw(param.law) << "\n";

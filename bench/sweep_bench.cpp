@@ -26,9 +26,11 @@ const fs::path& workspace() {
     fs::remove_all(d);
     fs::create_directories(d);
     std::ofstream(d / "campaign.yaml")
-        << "kind: campaign\nname: bench\nbase: " << (kSource / "tasks" / "cylinder_slide.yaml").string()
+        << "kind: campaign\nname: bench\nbase: "
+        << (kSource / "tasks" / "cylinder_slide.yaml").string()
         << "\ndesign: latin-hypercube\nsamples: " << kSamples << "\nseed: 1\nvary:\n"
-        << "  path.speed: {uniform: [0.04, 0.08]}\n  constraints.artificial.f_z: {uniform: [-14, -9]}\n";
+        << "  path.speed: {uniform: [0.04, 0.08]}\n  constraints.artificial.f_z: {uniform: [-14, "
+           "-9]}\n";
     fs::copy(kSource / "tasks" / "robots", d / "robots");
     const std::string prepare = kExe + " sweep " + (d / "campaign.yaml").string() + " --out " +
                                 (d / "prepared").string() + " >/dev/null 2>&1";
@@ -36,7 +38,8 @@ const fs::path& workspace() {
     for (int n = 1; n <= kSamples; ++n) {
       char name[16];
       std::snprintf(name, sizeof name, "%04d", n);
-      fs::copy_file(d / "prepared" / "samples" / name / "task.yaml", d / (std::string(name) + ".yaml"));
+      fs::copy_file(d / "prepared" / "samples" / name / "task.yaml",
+                    d / (std::string(name) + ".yaml"));
     }
     return d;
   }();
@@ -57,7 +60,13 @@ void BM_Sweep(benchmark::State& state) {
   state.counters["samples_per_s"] =
       benchmark::Counter(kSamples, benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK(BM_Sweep)->ArgName("jobs")->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_Sweep)
+    ->ArgName("jobs")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 /// The peer: the same samples by `taskframe run`, one process after another.
 void BM_RunLoop(benchmark::State& state) {

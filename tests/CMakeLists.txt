@@ -30,6 +30,12 @@ foreach(dir ${test_dirs})
   endif()
 endforeach()
 
+# The fuzz regression test replays saved inputs through the fuzz targets' entry (fuzz/).
+if(TARGET test_fuzz)
+  target_sources(test_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/fuzz/fuzz_entry.cpp)
+  target_include_directories(test_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
+endif()
+
 # The run report in a real browser (tests/report/browser_test.mjs): needs the report page's
 # node_modules (cmake/report_template.cmake: Node.js and npm) and Debian's chromium.
 find_program(TASKFRAME_CHROMIUM chromium)

@@ -131,6 +131,11 @@ void readTrajectoryCsv(const std::filesystem::path& file, int dof, std::vector<d
                        std::vector<Eigen::VectorXd>& samples) {
   std::ifstream in(file);
   if (!in) throw yaml::SpecError({file.string(), 0, 0}, "cannot open the file");
+  readTrajectoryCsv(in, file, dof, times, samples);
+}
+
+void readTrajectoryCsv(std::istream& in, const std::filesystem::path& file, int dof,
+                       std::vector<double>& times, std::vector<Eigen::VectorXd>& samples) {
   const int columns = dof + 1;
   std::string line;
   int line_number = 0;

@@ -1,6 +1,9 @@
 #include "taskframe/yaml/reader.hpp"
 
+#include <yaml-cpp/depthguard.h>
+
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <functional>
 #include <set>
@@ -8,9 +11,17 @@
 
 namespace taskframe::yaml {
 
+namespace {
+/// `FILE:LINE:COL: error: …`, or `FILE: error: …` for what concerns the whole file.
+std::string located(const Mark& mark, const std::string& message) {
+  if (mark.line <= 0) return mark.file + ": error: " + message;
+  return mark.file + ":" + std::to_string(mark.line) + ":" + std::to_string(mark.column) +
+         ": error: " + message;
+}
+}  // namespace
+
 SpecError::SpecError(Mark mark, std::string message)
-    : std::runtime_error(mark.file + ":" + std::to_string(mark.line) + ":" +
-                         std::to_string(mark.column) + ": error: " + message),
+    : std::runtime_error(located(mark, message)),
       mark_(std::move(mark)),
       message_(std::move(message)) {}
 
@@ -24,14 +35,107 @@ Mark markFrom(const std::string& file, const YAML::Mark& m) {
   return {file, m.line < 0 ? 0 : m.line + 1, m.column < 0 ? 0 : m.column + 1};
 }
 
+/// Files larger than this are refused unread: no task or robot file comes near it, and
+/// yaml-cpp's node tree takes some 50 times a file's size in memory.
+constexpr std::uintmax_t kMaxFileBytes = 16u << 20;
+/// Nodes a file may have with its aliases expanded: an alias bomb (a list of aliases of a list
+/// of aliases, …) is small as text and unbounded once read.
+constexpr std::size_t kMaxExpandedNodes = 1'000'000;
+
+Mark positionOf(const std::string& file, const std::string& text, std::size_t offset) {
+  int line = 1, column = 1;
+  for (std::size_t i = 0; i < offset; ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) {
+      ++column;  // columns count characters, not UTF-8 continuation bytes
+    }
+  }
+  return {file, line, column};
+}
+
+/// The length of the well-formed UTF-8 sequence at text[i] (RFC 3629: no overlong forms, no
+/// surrogates, nothing above U+10FFFF), 0 when there is none.
+std::size_t utf8Length(const std::string& text, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char b = byte(i);
+  if (b < 0x80) return 1;
+  std::size_t n = 0;
+  unsigned char lo = 0x80, hi = 0xBF;
+  if (b >= 0xC2 && b <= 0xDF) {
+    n = 2;
+  } else if (b >= 0xE0 && b <= 0xEF) {
+    n = 3;
+    if (b == 0xE0) lo = 0xA0;
+    if (b == 0xED) hi = 0x9F;
+  } else if (b >= 0xF0 && b <= 0xF4) {
+    n = 4;
+    if (b == 0xF0) lo = 0x90;
+    if (b == 0xF4) hi = 0x8F;
+  } else {
+    return 0;
+  }
+  if (i + n > text.size() || byte(i + 1) < lo || byte(i + 1) > hi) return 0;
+  for (std::size_t k = 2; k < n; ++k) {
+    if (byte(i + k) < 0x80 || byte(i + k) > 0xBF) return 0;
+  }
+  return n;
+}
+
+/// A task file is UTF-8 text: no NUL bytes, no malformed sequences.
+void checkText(const std::string& text, const std::string& file_name) {
+  for (std::size_t i = 0; i < text.size();) {
+    if (text[i] == '\0') throw SpecError(positionOf(file_name, text, i), "the file has a NUL byte");
+    const std::size_t n = utf8Length(text, i);
+    if (n == 0) {
+      throw SpecError(positionOf(file_name, text, i), "the file is not valid UTF-8 text");
+    }
+    i += n;
+  }
+}
+
+/// Counts `node`'s nodes with aliases expanded, stopping past kMaxExpandedNodes.
+void countNodes(const YAML::Node& node, std::size_t& count) {
+  if (++count > kMaxExpandedNodes) return;
+  if (node.IsMap()) {
+    for (const auto& entry : node) {
+      countNodes(entry.first, count);
+      countNodes(entry.second, count);
+      if (count > kMaxExpandedNodes) return;
+    }
+  } else if (node.IsSequence()) {
+    for (const auto& item : node) {
+      countNodes(item, count);
+      if (count > kMaxExpandedNodes) return;
+    }
+  }
+}
+
 Reader parse(const std::string& text, const std::string& file_name,
              std::function<Reader(YAML::Node)> make) {
+  if (text.size() > kMaxFileBytes) {
+    throw SpecError({file_name, 0, 0},
+                    "the text has more than " + std::to_string(kMaxFileBytes >> 20) + " MiB");
+  }
+  checkText(text, file_name);
   try {
     YAML::Node root = YAML::Load(text);
     if (!root.IsDefined() || root.IsNull()) {
       throw SpecError({file_name, 1, 1}, "the file is empty");
     }
+    std::size_t nodes = 0;
+    countNodes(root, nodes);
+    if (nodes > kMaxExpandedNodes) {
+      throw SpecError({file_name, 0, 0}, "the file has more than " +
+                                             std::to_string(kMaxExpandedNodes) +
+                                             " values once its aliases are expanded");
+    }
     return make(root);
+  } catch (const YAML::DeepRecursion& e) {
+    throw SpecError(markFrom(file_name, e.mark),
+                    "the file nests lists and maps too deeply for the YAML parser (" +
+                        std::to_string(e.depth()) + " levels)");
   } catch (const YAML::ParserException& e) {
     throw SpecError(markFrom(file_name, e.mark), "YAML syntax: " + e.msg);
   }
@@ -46,6 +150,16 @@ std::string joined(const std::vector<std::string>& names) {
 }  // namespace
 
 Reader Reader::load(const std::filesystem::path& file) {
+  std::error_code error;
+  if (std::filesystem::is_directory(file, error)) {
+    throw SpecError({file.string(), 0, 0}, "a folder, not a file");
+  }
+  const std::uintmax_t bytes = std::filesystem::file_size(file, error);
+  if (!error && bytes > kMaxFileBytes) {
+    throw SpecError({file.string(), 0, 0}, "the file has " + std::to_string(bytes >> 20) +
+                                               " MiB; task and robot files " + "are read up to " +
+                                               std::to_string(kMaxFileBytes >> 20) + " MiB");
+  }
   std::ifstream in(file);
   if (!in) throw SpecError({file.string(), 0, 0}, "cannot open the file");
   std::stringstream text;

@@ -1,15 +1,16 @@
 // The campaign designs (src/campaign/design.cpp): each checked against its definition, with the
 // distribution functions written here independently of the quantiles the designs use.
-#include <catch2/catch.hpp>
-#include <boost/math/distributions/normal.hpp>
-#include <cmath>
+#include "taskframe/campaign/design.hpp"
+
 #include <algorithm>
+#include <boost/math/distributions/normal.hpp>
+#include <catch2/catch.hpp>
+#include <cmath>
 #include <map>
 #include <set>
 #include <vector>
 
 #include "taskframe/campaign/campaign_reader.hpp"
-#include "taskframe/campaign/design.hpp"
 
 using namespace taskframe;
 using campaign::Campaign;
@@ -61,9 +62,12 @@ TEST_CASE("A Latin hypercube puts exactly one sample in each stratum of every pa
   const double c0 = boost::math::cdf(normal, 0.0);
   const auto F = [&](int d, double x) {
     switch (d) {
-      case 0: return (x + 100) / 99;
-      case 1: return std::log(x / 0.05) / std::log(5.0 / 0.05);
-      default: return (boost::math::cdf(normal, x) - c0) / (1 - c0);  // truncated at 0
+      case 0:
+        return (x + 100) / 99;
+      case 1:
+        return std::log(x / 0.05) / std::log(5.0 / 0.05);
+      default:
+        return (boost::math::cdf(normal, x) - c0) / (1 - c0);  // truncated at 0
     }
   };
   std::vector<std::vector<int>> order(3);
@@ -93,7 +97,8 @@ TEST_CASE("A Latin hypercube puts exactly one sample in each stratum of every pa
 TEST_CASE("Random designs repeat for a seed, differ between seeds and cover their law") {
   const auto text = [](int seed) {
     return "kind: campaign\nname: r\nbase: t.yaml\ndesign: random\nsamples: 2000\nseed: " +
-           std::to_string(seed) + "\nvary:\n  u: {uniform: [2, 4]}\n  n: {normal: {mean: 1, sd: 0.5}}\n";
+           std::to_string(seed) +
+           "\nvary:\n  u: {uniform: [2, 4]}\n  n: {normal: {mean: 1, sd: 0.5}}\n";
   };
   const auto a = campaign::designSamples(readText(text(1)));
   const auto b = campaign::designSamples(readText(text(1)));
@@ -120,7 +125,8 @@ TEST_CASE("Random designs repeat for a seed, differ between seeds and cover thei
 }
 
 TEST_CASE("A sampled number is written so that reading it back gives the same double") {
-  for (double x : {0.1, 1.0 / 3, -14.0, 6.02214076e23, 2.2250738585072014e-308, 0.05000000000000001}) {
+  for (double x :
+       {0.1, 1.0 / 3, -14.0, 6.02214076e23, 2.2250738585072014e-308, 0.05000000000000001}) {
     const std::string text = campaign::exactText(x);
     CHECK(std::stod(text) == x);
   }
@@ -141,9 +147,11 @@ TEST_CASE("The campaign reader refuses what it cannot run, at the line and colum
   CHECK(error(head + "design: grid\nvary:\n  a: {uniform: [0, 1]}\n") ==
         "campaign.yaml:6:6: error: a grid needs values: or range: for 'a'");
   CHECK(error(head + "design: random\nsamples: 3\nvary:\n  a: {uniform: [0, 1]}\n") ==
-        "campaign.yaml:4:9: error: a random or latin-hypercube design needs seed: (runs repeat exactly)");
-  CHECK(error(head + "design: grid\nsamples: 3\nvary:\n  a: {values: [1]}\n") ==
-        "campaign.yaml:5:10: error: a grid has no samples: key (it runs the product of its values)");
+        "campaign.yaml:4:9: error: a random or latin-hypercube design needs seed: (runs repeat "
+        "exactly)");
+  CHECK(
+      error(head + "design: grid\nsamples: 3\nvary:\n  a: {values: [1]}\n") ==
+      "campaign.yaml:5:10: error: a grid has no samples: key (it runs the product of its values)");
   CHECK(error(head + "design: random\nsamples: 3\nseed: 1\nvary:\n  a: {uniform: [1, 0]}\n") ==
         "campaign.yaml:8:16: error: uniform needs [low, high] with low < high");
   CHECK(error(head + "design: random\nsamples: 3\nseed: 1\nvary:\n  a: {log-uniform: [0, 1]}\n") ==

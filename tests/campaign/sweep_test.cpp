@@ -44,7 +44,8 @@ std::string slurp(const fs::path& file) {
 
 Result run(const std::string& args, const fs::path& dir) {
   const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = kExe + " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
+  const std::string cmd =
+      kExe + " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
   const int status = std::system(cmd.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
@@ -53,7 +54,8 @@ Result run(const std::string& args, const fs::path& dir) {
 fs::path campaignFile(const fs::path& dir, const std::string& base, const std::string& rest) {
   const fs::path file = dir / "campaign.yaml";
   std::ofstream(file) << "kind: campaign\nname: test\nbase: " << (kSource / "tasks" / base).string()
-                      << "\n" << rest;
+                      << "\n"
+                      << rest;
   return file;
 }
 
@@ -69,9 +71,12 @@ std::vector<std::map<std::string, std::string>> results(const fs::path& dir) {
     std::string cell;
     bool quoted = false;
     for (char c : l) {
-      if (c == '"') quoted = !quoted;
-      else if (c == ',' && !quoted) cells.push_back(cell), cell.clear();
-      else cell += c;
+      if (c == '"')
+        quoted = !quoted;
+      else if (c == ',' && !quoted)
+        cells.push_back(cell), cell.clear();
+      else
+        cell += c;
     }
     cells.push_back(cell);
     return cells;
@@ -115,7 +120,8 @@ TEST_CASE("A campaign runs over each task kind and its samples equal a re-run of
     INFO(c.base);
     const fs::path dir = scratch(std::string("kinds_") + c.base);
     const fs::path file = campaignFile(dir, c.base, std::string("design: grid\nvary:\n") + c.vary);
-    const Result r = run("sweep " + file.string() + " --jobs 2 --out " + (dir / "out").string(), dir);
+    const Result r =
+        run("sweep " + file.string() + " --jobs 2 --out " + (dir / "out").string(), dir);
     INFO(r.err);
     REQUIRE((r.exit == 0 || r.exit == 1));
     const auto rows = results(dir / "out");
@@ -179,9 +185,10 @@ TEST_CASE("A failing sample and a sample invalid once substituted are recorded, 
 
 TEST_CASE("Interrupted with Ctrl-C, a sweep stops cleanly and a second one resumes") {
   const fs::path dir = scratch("resume");
-  const fs::path file = campaignFile(dir, "rail_circle.yaml",
-                                     "design: grid\nvary:\n  feedback_gain: {values: [0, 1, 2, 3, 4, 5]}\n"
-                                     "  sim.duration: {values: [3]}\n");
+  const fs::path file =
+      campaignFile(dir, "rail_circle.yaml",
+                   "design: grid\nvary:\n  feedback_gain: {values: [0, 1, 2, 3, 4, 5]}\n"
+                   "  sim.duration: {values: [3]}\n");
   const fs::path out = dir / "out";
   const pid_t pid = fork();
   if (pid == 0) {
@@ -217,16 +224,18 @@ TEST_CASE("Interrupted with Ctrl-C, a sweep stops cleanly and a second one resum
   CHECK(resumed.exit == 0);
   CHECK(resumed.err.find("resuming: " + std::to_string(records) + " of 6 samples already done") !=
         std::string::npos);
-  const Result whole = run("sweep " + file.string() + " --jobs 2 --out " + (dir / "whole").string(), dir);
+  const Result whole =
+      run("sweep " + file.string() + " --jobs 2 --out " + (dir / "whole").string(), dir);
   CHECK(whole.exit == 0);
   CHECK(results(out) == results(dir / "whole"));
 }
 
 TEST_CASE("Shards run disjoint parts, and collected they equal the whole campaign") {
   const fs::path dir = scratch("shards");
-  const fs::path file = campaignFile(dir, "exam_regulation.yaml",
-                                     "design: latin-hypercube\nsamples: 5\nseed: 3\nvary:\n"
-                                     "  goal.q.0: {uniform: [0.8, 1.4]}\n  goal.q.1: {uniform: [0.2, 0.8]}\n");
+  const fs::path file =
+      campaignFile(dir, "exam_regulation.yaml",
+                   "design: latin-hypercube\nsamples: 5\nseed: 3\nvary:\n"
+                   "  goal.q.0: {uniform: [0.8, 1.4]}\n  goal.q.1: {uniform: [0.2, 0.8]}\n");
   const std::string shards = (dir / "shards").string();
   for (const char* s : {"1/3", "2/3", "3/3"}) {
     CHECK(run("sweep " + file.string() + " --shard " + s + " --out " + shards, dir).exit != 2);
@@ -261,18 +270,22 @@ TEST_CASE("A campaign's mistakes are FILE:LINE:COL errors, exit 2, for check and
       {"  scene.payload.mass: {range: {from: -1, to: 1, steps: 3}}\n",
        ":6:23: error: 'scene.payload.mass' cannot be -1 (it takes number > 0)"},
       {"  scene.solver_iterations: {range: {from: 10, to: 20, steps: 4}}\n",
-       ":6:28: error: 'scene.solver_iterations' cannot be 13.333333333333334 (it takes integer >= 1 and <= 10000)"},
+       ":6:28: error: 'scene.solver_iterations' cannot be 13.333333333333334 (it takes integer >= "
+       "1 and <= 10000)"},
       {"  path.points.5.0: {values: [0.4]}\n",
-       ":6:3: error: 'path.points' is a list of 3 in the base file, so '5' is not one of its indices"},
+       ":6:3: error: 'path.points' is a list of 3 in the base file, so '5' is not one of its "
+       "indices"},
       {"  constraints.artificial.f_z: {values: [-10, 4]}\n",
        ":6:31: error: with constraints.artificial.f_z = 4 the task is invalid: f_z reference '4' "
-       "reaches 4 N > 0, which would pull on the plane: a plane contact can only push (f_z ≤ 0; f_z "
+       "reaches 4 N > 0, which would pull on the plane: a plane contact can only push (f_z ≤ 0; "
+       "f_z "
        "< 0 presses along −z onto the plane)"},
   };
   for (const Case& c : cases) {
-    const fs::path file = campaignFile(dir, "cylinder_slide.yaml", "design: grid\nvary:\n" + c.vary);
-    for (const std::string& args : {"check " + file.string(),
-                                   "sweep " + file.string() + " --out " + (dir / "out").string()}) {
+    const fs::path file =
+        campaignFile(dir, "cylinder_slide.yaml", "design: grid\nvary:\n" + c.vary);
+    for (const std::string& args : {"check " + file.string(), "sweep " + file.string() + " --out " +
+                                                                  (dir / "out").string()}) {
       const Result r = run(args, dir);
       INFO(args << "\n" << c.vary << r.err);
       CHECK(r.exit == 2);
@@ -285,9 +298,11 @@ TEST_CASE("A campaign's mistakes are FILE:LINE:COL errors, exit 2, for check and
                                      "  sensor.noise.force_sd: {normal: {mean: 0.05, sd: 0.02}}\n");
   const Result r = run("check " + file.string(), dir);
   CHECK(r.exit == 2);
-  CHECK(r.err.find(":8:26: error: the law of 'sensor.noise.force_sd' takes values in [-inf, inf], "
-                   "which crosses the bound of the language (number >= 0); give the normal min: and max:") !=
-        std::string::npos);
+  CHECK(
+      r.err.find(
+          ":8:26: error: the law of 'sensor.noise.force_sd' takes values in [-inf, inf], "
+          "which crosses the bound of the language (number >= 0); give the normal min: and max:") !=
+      std::string::npos);
   // `run` of a campaign points at sweep.
   const Result as_task = run("run " + file.string(), dir);
   CHECK(as_task.exit == 2);

@@ -3,6 +3,7 @@
 /// the exam's `peaks` or a whole `trajectory` (quintic, waypoints or a CSV file).
 
 #include <filesystem>
+#include <istream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,5 +35,8 @@ TimeScalingTask readTimeScalingTask(const yaml::Reader& reader);
 /// Reads `t, q1 … qn` rows (a header row first, then numbers; t strictly increasing).
 void readTrajectoryCsv(const std::filesystem::path& file, int dof, std::vector<double>& times,
                        std::vector<Eigen::VectorXd>& samples);
+/// The same from a stream; `file` names it in the errors.
+void readTrajectoryCsv(std::istream& in, const std::filesystem::path& file, int dof,
+                       std::vector<double>& times, std::vector<Eigen::VectorXd>& samples);
 
 }  // namespace taskframe::timing

@@ -1,0 +1,15 @@
+# Fuzz targets (TASKFRAME_FUZZ=ON, clang with libFuzzer: Debian's clang-14 and libfuzzer-14-dev;
+# docs/reliability.md): one program per reader, built with AddressSanitizer and UBSan, the whole
+# library instrumented for coverage. scripts/fuzz.sh builds and runs them.
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "TASKFRAME_FUZZ needs clang (libFuzzer): configure with CXX=clang++-14")
+endif()
+set(fuzz_targets robot hybrid kinematic time-scaling regulation campaign csv)
+foreach(target ${fuzz_targets})
+  string(REPLACE "-" "_" name ${target})
+  add_executable(fuzz_${name} fuzz_target.cpp fuzz_entry.cpp)
+  target_compile_definitions(fuzz_${name} PRIVATE TASKFRAME_FUZZ_TARGET="${target}"
+                                                  TASKFRAME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(fuzz_${name} PRIVATE taskframe_core)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+endforeach()

@@ -1,0 +1,95 @@
+#!/usr/bin/env bash
+# Builds the fuzz targets (clang-14 + libFuzzer, ASan + UBSan; fuzz/) and runs each for SECONDS
+# (default 600), seeded with the files in tasks/ of its kind and tests/fuzz/inputs/<target>/,
+# with a dictionary of YAML syntax and every key of the JSON Schemas. Fails on any crash, leak,
+# timeout (5 s per input) or out-of-memory (2 GB); the input that did it is left in
+# build-fuzz/findings/<target>/: add it to tests/fuzz/inputs/<target>/ once fixed (the normal
+# suite replays that folder). Prints executions and coverage per target.
+#   bash scripts/fuzz.sh [SECONDS] [TARGET ...]     (targets: robot hybrid kinematic time-scaling
+#                                                    regulation campaign csv)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-600}
+shift || true
+targets=("$@")
+((${#targets[@]})) || targets=(robot hybrid kinematic time-scaling regulation campaign csv)
+
+need=()
+for p in clang-14 libfuzzer-14-dev libclang-rt-14-dev; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || need+=("$p")
+done
+if ((${#need[@]})); then
+  sudo_cmd=()
+  [[ $(id -u) -eq 0 ]] || sudo_cmd=(sudo)
+  "${sudo_cmd[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${need[@]}"
+fi
+bash scripts/setup.sh >/dev/null  # the library's own packages (the build it makes is not used)
+
+build=${FUZZ_BUILD_DIR:-build-fuzz}
+CXX=clang++-14 cmake -S . -B "$build" -DTASKFRAME_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DTASKFRAME_WERROR=ON >/dev/null
+cmake --build "$build" --parallel "$(nproc)"
+
+# The dictionary: YAML's syntax and every property name of the schemas (they are the keys).
+dict=$build/yaml.dict
+python3 - "$dict" schema/*.schema.json <<'PY'
+import json, sys
+keys = set()
+def walk(node):
+    if isinstance(node, dict):
+        for k, v in node.get('properties', {}).items():
+            keys.add(k)
+        for v in node.values():
+            walk(v)
+        for v in node.get('enum', []) if isinstance(node.get('enum'), list) else []:
+            if isinstance(v, str): keys.add(v)
+        if isinstance(node.get('const'), str): keys.add(node['const'])
+    elif isinstance(node, list):
+        for v in node: walk(v)
+for f in sys.argv[2:]:
+    walk(json.load(open(f)))
+syntax = [': ', '- ', '[', ']', '{', '}', ', ', '&a ', '*a', '!!str ', '---', '...', '#', '|', '>',
+          '"', "'", '\n  ', '1e308', '-0', 'nan', '.inf', 'true', 'null', '~', '<<: ']
+def escaped(s):  # libFuzzer's dictionary syntax: \\, \" and \xHH
+    return ''.join('\\\\' if c == '\\' else '\\"' if c == '"' else c if ' ' <= c <= '~'
+                   else '\\x%02X' % ord(c) for c in s)
+with open(sys.argv[1], 'w') as out:
+    for s in syntax + sorted(keys):
+        out.write('"' + escaped(s) + '"\n')
+PY
+
+kind_of() { sed -n 's/^kind:[[:space:]]*\([a-z-]*\).*/\1/p' "$1" | head -n1; }
+status=0
+report=()
+for t in "${targets[@]}"; do
+  name=${t//-/_}
+  corpus=$build/corpus/$t
+  findings=$build/findings/$t
+  mkdir -p "$corpus" "$findings"
+  # Seeds: the shipped files of this kind (robots for robot), the saved inputs.
+  for f in tasks/*.yaml tasks/campaigns/*.yaml; do
+    [[ $(kind_of "$f") == "$t" ]] && cp "$f" "$corpus/"
+  done
+  [[ $t == robot ]] && cp tasks/robots/*.yaml "$corpus/"
+  [[ -d tests/fuzz/inputs/$t ]] && cp tests/fuzz/inputs/"$t"/* "$corpus/" 2>/dev/null || true
+  [[ $t == csv ]] && printf 't,q1,q2\n0,0,0\n1,0.5,-0.5\n' >"$corpus/seed.csv"
+  log=$build/fuzz-$t.log
+  rc=0
+  ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    "$build/fuzz/fuzz_$name" "$corpus" -dict="$dict" -max_total_time="$seconds" -timeout=5 \
+    -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 -artifact_prefix="$findings/" \
+    >"$log" 2>&1 || rc=$?
+  execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n1)
+  cov=$(grep -o 'cov: [0-9]*' "$log" | tail -n1 | cut -d' ' -f2)
+  ft=$(grep -o 'ft: [0-9]*' "$log" | tail -n1 | cut -d' ' -f2)
+  if ((rc)); then
+    status=1
+    report+=("$t: FAILED (exit $rc) after ${execs:-?} executions: see $log and $findings/")
+    grep -E 'ERROR|SUMMARY|Test unit written' "$log" | head -n 5 >&2 || true
+  else
+    report+=("$t: ${execs:-?} executions in ${seconds} s, coverage ${cov:-?} edges, ${ft:-?} features, corpus $(ls "$corpus" | wc -l) inputs")
+  fi
+done
+printf 'fuzz: %s\n' "${report[@]}"
+exit "$status"
