@@ -24,7 +24,7 @@ if ((${#need[@]})); then
   "${sudo_cmd[@]}" apt-get update -qq
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${need[@]}"
 fi
-bash scripts/setup.sh >/dev/null  # the library's own packages (the build it makes is not used)
+bash scripts/setup.sh --packages-only  # the library's own packages
 
 build=${FUZZ_BUILD_DIR:-build-fuzz}
 CXX=clang++-14 cmake -S . -B "$build" -DTASKFRAME_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian packages taskframe needs (only those missing) and builds it.
+# Installs the Debian packages taskframe needs (only those missing) and builds it
+# (`--packages-only`: installs, does not build).
 # Environment: BUILD_DIR (default build), BUILD_TYPE (default Release), TASKFRAME_WERROR (ON/OFF),
 # TASKFRAME_SANITIZE (ON/OFF: AddressSanitizer + UndefinedBehaviorSanitizer), TASKFRAME_BENCH
 # (ON/OFF: the benchmarks in bench/).
@@ -37,6 +38,7 @@ if ((${#missing[@]})); then
   if ((own_policy)); then "${sudo_cmd[@]}" rm -f "$policy"; trap - EXIT; fi
 fi
 
+[[ ${1:-} == --packages-only ]] && exit 0
 build_dir=${BUILD_DIR:-build}
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}" \
   -DTASKFRAME_WERROR="${TASKFRAME_WERROR:-OFF}" -DTASKFRAME_SANITIZE="${TASKFRAME_SANITIZE:-OFF}" \

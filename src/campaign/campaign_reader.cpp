@@ -23,7 +23,7 @@ Distribution readLaw(const yaml::Reader& r, const YAML::Node& node) {
   if (node.size() != 1) {
     r.fail(node, "a varied parameter has one law: uniform, log-uniform, normal, values or range");
   }
-  const std::string name = node.begin()->first.as<std::string>();
+  const std::string name = node.begin()->first.Scalar();  // expectKeys: a known word
   const YAML::Node body = node.begin()->second;
   Distribution law;
   if (name == "uniform") {
@@ -108,7 +108,9 @@ Campaign readCampaign(const yaml::Reader& r) {
   if (!vary.IsMap() || vary.size() == 0) r.fail(vary, "vary needs a map of key paths to laws");
   for (const auto& entry : vary) {
     Parameter p;
-    p.key_path = entry.first.as<std::string>();
+    if (!entry.first.IsScalar())
+      r.fail(entry.first, "a key path must be a word, not a list or a map");
+    p.key_path = entry.first.Scalar();
     p.key_mark = r.mark(entry.first);
     for (const Parameter& earlier : c.parameters) {
       if (earlier.key_path == p.key_path)

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "taskframe/model/robot_reader.hpp"
 
@@ -122,7 +123,14 @@ Trajectory readTrajectory(const Reader& reader, const YAML::Node& node, int n,
                   "waypoint " + std::to_string(k + 1) + " repeats waypoint " + std::to_string(k));
     }
   }
-  return waypointTrajectory(points, *duration);
+  try {
+    return waypointTrajectory(points, *duration);
+  } catch (const std::invalid_argument& e) {
+    // The chord lengths as knots: a step too small next to the others does not add up in double.
+    reader.fail(points_node,
+                std::string("these waypoints make no spline: ") + e.what() +
+                    " (the steps between them differ by more than double precision resolves)");
+  }
 }
 
 }  // namespace

@@ -192,7 +192,10 @@ void Reader::expectKeys(const YAML::Node& node, std::string_view what,
   if (!node.IsMap()) fail(node, std::string(what) + " must be a map");
   std::set<std::string> seen;
   for (const auto& entry : node) {
-    const std::string key = entry.first.as<std::string>();
+    if (!entry.first.IsScalar()) {
+      fail(entry.first, "a key of " + std::string(what) + " must be a word, not a list or a map");
+    }
+    const std::string key = entry.first.Scalar();
     bool known = false;
     for (const auto& a : allowed) known = known || a == key;
     if (!known) {
@@ -225,7 +228,7 @@ std::optional<YAML::Node> Reader::optional(const YAML::Node& map, std::string_vi
 YAML::Node Reader::keyNode(const YAML::Node& map, std::string_view key) const {
   if (map.IsMap()) {
     for (const auto& entry : map) {
-      if (entry.first.as<std::string>() == key) return entry.first;
+      if (entry.first.IsScalar() && entry.first.Scalar() == key) return entry.first;
     }
   }
   return map;
