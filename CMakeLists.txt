@@ -47,6 +47,7 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 
 # The library: no Bullet, no I/O beyond the YAML readers.
 file(GLOB_RECURSE taskframe_sources CONFIGURE_DEPENDS src/*.cpp)
+list(FILTER taskframe_sources EXCLUDE REGEX "/src/symbolic/")
 add_library(taskframe_core ${taskframe_sources})
 target_include_directories(taskframe_core PUBLIC include PRIVATE src)
 target_link_libraries(taskframe_core PUBLIC Eigen3::Eigen yaml-cpp PRIVATE Boost::headers)
@@ -54,6 +55,13 @@ if(TASKFRAME_FUZZ)
   add_subdirectory(fuzz)
   return()  # the fuzz build is the library and its fuzz targets only
 endif()
+
+# Symbolic dynamics (closed forms with GiNaC), apart so that the core does not need GiNaC.
+pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
+file(GLOB_RECURSE taskframe_symbolic_sources CONFIGURE_DEPENDS src/symbolic/*.cpp)
+add_library(taskframe_symbolic ${taskframe_symbolic_sources})
+target_include_directories(taskframe_symbolic PRIVATE src/symbolic)
+target_link_libraries(taskframe_symbolic PUBLIC taskframe_core PkgConfig::GINAC)
 
 # The Bullet backend: the plant.
 file(GLOB_RECURSE taskframe_sim_sources CONFIGURE_DEPENDS sim/*.cpp)
@@ -64,7 +72,7 @@ target_link_libraries(taskframe_sim PUBLIC taskframe_core PkgConfig::BULLET)
 # The command line.
 file(GLOB_RECURSE taskframe_app_sources CONFIGURE_DEPENDS apps/*.cpp)
 add_executable(taskframe ${taskframe_app_sources})
-target_link_libraries(taskframe PRIVATE taskframe_sim CLI11::CLI11)
+target_link_libraries(taskframe PRIVATE taskframe_sim taskframe_symbolic CLI11::CLI11)
 include(cmake/embed_schemas.cmake)  # schema/*.schema.json for `taskframe schema`
 include(cmake/report_template.cmake)  # the run report page, embedded (docs/report.md)
 

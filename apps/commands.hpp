@@ -57,6 +57,12 @@ int runCommand(const RunOptions& options);
 int checkCommand(const std::filesystem::path& file);
 int dynamicsCommand(const std::filesystem::path& robot, const std::string& q, const std::string& qd,
                     bool json);
+/// How `taskframe dynamics --symbolic` prints: readable text, JSON (infix strings) or LaTeX.
+enum class SymbolicFormat { kText, kJson, kLatex };
+/// `taskframe dynamics ROBOT --symbolic [--json | --latex] [--parameters symbolic]`
+/// (apps/dynamics_symbolic.cpp).
+int symbolicDynamicsCommand(const std::filesystem::path& robot, SymbolicFormat format,
+                            bool symbolic_parameters);
 /// `taskframe schema [KIND] [--out DIR]` (apps/schema_command.cpp).
 int schemaCommand(const std::string& kind, const std::filesystem::path& out_dir);
 

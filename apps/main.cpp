@@ -36,13 +36,28 @@ int main(int argc, char** argv) {
   schema->add_option("--out", schema_out,
                      "write taskframe.schema.json and <kind>.schema.json here");
 
-  std::string q, qd;
-  bool json = false;
+  std::string q, qd, parameters = "numeric";
+  bool json = false, symbolic = false, latex = false;
   auto* dynamics = app.add_subcommand("dynamics", "M(q), c(q, qd), g(q) of a robot");
   dynamics->add_option("ROBOT", file, "robot YAML file")->required();
-  dynamics->add_option("--q", q, "joint positions, comma-separated")->required();
-  dynamics->add_option("--qd", qd, "joint velocities, comma-separated (default 0)");
-  dynamics->add_flag("--json", json, "print JSON with keys M (rows), c, g");
+  auto* q_option = dynamics->add_option("--q", q, "joint positions, comma-separated");
+  auto* qd_option =
+      dynamics->add_option("--qd", qd, "joint velocities, comma-separated (default 0)");
+  auto* json_flag = dynamics->add_flag("--json", json, "print JSON with keys M (rows), c, g");
+  auto* symbolic_flag =
+      dynamics->add_flag("--symbolic", symbolic, "closed forms in q, dq instead of numbers at --q");
+  symbolic_flag->excludes(q_option)->excludes(qd_option);
+  dynamics->add_flag("--latex", latex, "with --symbolic: print LaTeX")
+      ->needs(symbolic_flag)
+      ->excludes(json_flag);
+  dynamics
+      ->add_option("--parameters", parameters,
+                   "with --symbolic: numeric (the file's, default) or symbolic (and Y a)")
+      ->check(CLI::IsMember({"numeric", "symbolic"}))
+      ->needs(symbolic_flag);
+  dynamics->parse_complete_callback([&] {
+    if (!symbolic && q.empty()) throw CLI::RequiredError("--q (or --symbolic)");
+  });
 
   SweepOptions sweep_options;
   auto* sweep = app.add_subcommand(
@@ -82,6 +97,11 @@ int main(int argc, char** argv) {
       run_options.file = file;
       run_options.out_dir = out_dir;
       return runCommand(run_options);
+    }
+    if (*dynamics && symbolic) {
+      const auto format =
+          json ? SymbolicFormat::kJson : (latex ? SymbolicFormat::kLatex : SymbolicFormat::kText);
+      return symbolicDynamicsCommand(file, format, parameters == "symbolic");
     }
     if (*dynamics) return dynamicsCommand(file, q, qd, json);
     if (*schema) return schemaCommand(schema_kind, schema_out);

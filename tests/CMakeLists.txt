@@ -24,6 +24,9 @@ foreach(dir ${test_dirs})
       target_compile_definitions(test_${name} PRIVATE
         TASKFRAME_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         TASKFRAME_BINARY="$<TARGET_FILE:taskframe>")
+      if(name STREQUAL "symbolic" OR name STREQUAL "cli")
+        target_link_libraries(test_${name} PRIVATE taskframe_symbolic)  # GiNaC
+      endif()
       add_dependencies(test_${name} taskframe)
       catch_discover_tests(test_${name} TEST_PREFIX "${name}: " WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     endif()
