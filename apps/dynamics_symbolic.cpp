@@ -1,11 +1,11 @@
 // `taskframe dynamics ROBOT --symbolic [--json | --latex] [--parameters symbolic]`: M(q),
 // c(q, q̇), g(q) in closed form, and the regressor τ = Y a (docs/dynamics.md, "Closed forms").
 #include <iostream>
-#include <sstream>
 
 #include "commands.hpp"
 #include "taskframe/model/robot_reader.hpp"
 #include "taskframe/symbolic/dynamics.hpp"
+#include "taskframe/symbolic/print.hpp"
 #include "taskframe/symbolic/regressor.hpp"
 
 namespace taskframe::app {
@@ -13,18 +13,9 @@ namespace {
 
 using GiNaC::ex;
 
-/// The usual infix syntax (+ - * / ^, sin, cos, numbers, the variable names).
-std::string infix(const ex& e) {
-  std::ostringstream out;
-  out << GiNaC::dflt << e;
-  return out.str();
-}
+std::string infix(const ex& e) { return symbolic::infixText(e); }
 
-std::string latex(const ex& e) {
-  std::ostringstream out;
-  out << GiNaC::latex << e;
-  return out.str();
-}
+std::string latex(const ex& e) { return symbolic::latexText(e); }
 
 template <class Symbols>
 std::string nameList(const Symbols& symbols) {

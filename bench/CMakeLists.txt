@@ -11,4 +11,7 @@ foreach(source ${bench_sources})
   target_compile_definitions(${name} PRIVATE TASKFRAME_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              TASKFRAME_BINARY="$<TARGET_FILE:taskframe>")
   add_dependencies(${name} taskframe)
+  if(name STREQUAL "symbolic_bench")
+    target_link_libraries(${name} PRIVATE taskframe_symbolic)  # GiNaC
+  endif()
 endforeach()

@@ -110,6 +110,19 @@ bool isReal(const ex& e) {
   return true;
 }
 
+/// factor(e) with every factor expanded: GiNaC's factor may leave a factor partly collected,
+/// differently from run to run.
+ex factored(const ex& e) {
+  const auto expanded_factor = [](const ex& f) {
+    return GiNaC::is_a<GiNaC::power>(f) ? GiNaC::pow(f.op(0).expand(), f.op(1)) : f.expand();
+  };
+  const ex f = GiNaC::factor(e);
+  if (!GiNaC::is_a<GiNaC::mul>(f)) return expanded_factor(f);
+  ex out = 1;
+  for (const ex& factor : f) out *= expanded_factor(factor);
+  return out;
+}
+
 }  // namespace
 
 ex toTrig(const JointVariables& vars, const ex& e) {
@@ -141,14 +154,14 @@ ex toTrig(const JointVariables& vars, const ex& e) {
     for (int j = 0; j < n; ++j) angle += alpha[j] * vars.q[j];
     if (angle.is_zero()) {  // the constant term: P alone
       if (!isReal(pn.first)) throw std::logic_error("toTrig: the expression is not real");
-      result += GiNaC::factor(pn.first);
+      result += factored(pn.first);
       continue;
     }
     const ex a = (pn.first + pn.second).expand();
     const ex b = (GiNaC::I * (pn.first - pn.second)).expand();
     if (!isReal(a) || !isReal(b)) throw std::logic_error("toTrig: the expression is not real");
-    if (!a.is_zero()) result += GiNaC::factor(a) * GiNaC::cos(angle);
-    if (!b.is_zero()) result += GiNaC::factor(b) * GiNaC::sin(angle);
+    if (!a.is_zero()) result += factored(a) * GiNaC::cos(angle);
+    if (!b.is_zero()) result += factored(b) * GiNaC::sin(angle);
   }
   return result;
 }

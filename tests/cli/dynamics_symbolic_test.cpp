@@ -181,3 +181,12 @@ TEST_CASE("dynamics --symbolic usage errors exit 2 with a clear message", "[cli]
     CHECK(r.err.find(message) != std::string::npos);
   }
 }
+
+TEST_CASE("dynamics --symbolic prints the same text on every run", "[cli][symbolic]") {
+  // GiNaC orders a sum's terms by hashes that depend on memory addresses; the output must not.
+  const std::string command =
+      "dynamics '" + kRobots + "ur5e.yaml' --symbolic --parameters symbolic --json";
+  const Result first = runTaskframe(command);
+  REQUIRE(first.exit_code == 0);
+  CHECK(runTaskframe(command).out == first.out);
+}
