@@ -105,7 +105,8 @@ matrix inertiaMatrixLaurent(const model::RobotModel& model, const JointVariables
       }
     }
     // T_k = ½ m v·v + v·(ω × h) + ½ ωᵀ L ω for the origin velocity v, ω, the first moment h
-    // and the inertia L about the origin (Featherstone, RBDA, 2008, eq. 2.62).
+    // and the inertia L about the origin (rigid-body inertia at a point: Featherstone, RBDA,
+    // 2008, ch. 2).
     const LinkInertials& link = params.links[k];
     for (int i = 0; i <= k; ++i) {
       const matrix L_JOi = link.inertia.mul(JO[i]);

@@ -58,7 +58,7 @@ TEST_CASE("M is symmetric and Mdot - 2C is skew-symmetric, exactly", "[symbolic]
     for (int i = 0; i < n; ++i) {
       for (int j = 0; j < n; ++j) {
         CHECK((M(i, j) - M(j, i)).expand().is_zero());
-        // N = Ṁ − 2C with Ṁ = Σ_k ∂M/∂q_k q̇_k; N + Nᵀ = 0 (Siciliano et al. eq. 7.47).
+        // N = Ṁ − 2C with Ṁ = Σ_k ∂M/∂q_k q̇_k; N + Nᵀ = 0 (Siciliano et al. §7.3.1).
         ex N_ij = -2 * (C(i, j) + C(j, i));
         for (int k = 0; k < n; ++k) {
           N_ij +=

@@ -2,7 +2,7 @@
 // number of dynamic coefficients against the minimal counts that Gautier & Khalil's grouping
 // rules give by hand ("Direct calculation of minimum set of inertial parameters of serial
 // robots", IEEE Trans. Robotics and Automation 6(3), 1990; Khalil & Dombre, Modeling,
-// Identification and Control of Robots, 2002, ch. 12).
+// Identification and Control of Robots, 2002).
 #include "taskframe/symbolic/regressor.hpp"
 
 #include <catch2/catch.hpp>

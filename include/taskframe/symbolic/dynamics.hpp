@@ -24,7 +24,7 @@ GiNaC::matrix inertiaMatrixLaurent(const model::RobotModel& model, const JointVa
 /// C_ij = Σ_k ½ (∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i) q̇_k (Siciliano et al. eqs. 7.44–7.45).
 GiNaC::matrix christoffelMatrixLaurent(const JointVariables& vars, const GiNaC::matrix& M);
 
-/// g(q) = (∂U/∂q)ᵀ with U = −Σ_k g0ᵀ (m_k o_k + R_k h_k) (Siciliano et al. eqs. 7.26, 7.39).
+/// g(q) = (∂U/∂q)ᵀ with U = −Σ_k g0ᵀ (m_k o_k + R_k h_k) (Siciliano et al. §7.1.3, §7.2).
 GiNaC::matrix gravityLaurent(const model::RobotModel& model, const JointVariables& vars,
                              const Parameters& params);
 

@@ -37,7 +37,7 @@ Parameters fileParameters(const model::RobotModel& model);
 Parameters physicalParameters(const model::RobotModel& model);
 
 /// The standard parameters m_k, MX_k, MY_k, MZ_k, XX_k, XY_k, XZ_k, YY_k, YZ_k, ZZ_k (first
-/// moment and inertia about the joint-frame origin, Khalil & Dombre §9.3), one symbol for each
+/// moment and inertia about the joint-frame origin, Khalil & Dombre 2002), one symbol for each
 /// entry of `physical` that is not zero; `values` maps each to its expression in `physical`'s
 /// symbols (the parallel-axis theorem for the inertia).
 Parameters standardParameters(const Parameters& physical);
