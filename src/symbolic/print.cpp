@@ -115,24 +115,24 @@ Term termOf(const ex& term, Style style) {
     take(term);
   }
   // Every sum factor has a positive leading term: −(m3 + m4), −(dc3 m3 − m4) (odd powers carry
-  // the sign out).
-  for (ex& f : factors) {
-    const bool is_power = GiNaC::is_a<GiNaC::power>(f);
-    const ex base = is_power ? f.op(0) : f;
-    if (!GiNaC::is_a<GiNaC::add>(base) || !leadsNegative(base, style)) continue;
-    const ex exponent = is_power ? f.op(1) : ex(1);
-    f = GiNaC::pow((-base).expand(), exponent);
-    if (exponent.info(GiNaC::info_flags::odd)) c = -c;
-  }
+  // the sign out). The flipped sum is printed, not rebuilt into a GiNaC power: GiNaC would
+  // choose the sign of an even power's base again, by its own term order.
   std::vector<std::pair<int, std::string>> texts;
   for (const ex& f : factors) {
+    const bool is_power = GiNaC::is_a<GiNaC::power>(f);
+    ex base = is_power ? f.op(0) : f;
+    const ex exponent = is_power ? f.op(1) : ex(1);
+    if (GiNaC::is_a<GiNaC::add>(base) && leadsNegative(base, style)) {
+      base = (-base).expand();
+      if (exponent.info(GiNaC::info_flags::odd)) c = -c;
+    }
     std::string s;
-    if (GiNaC::is_a<GiNaC::power>(f)) {
-      s = powerText(f.op(0), f.op(1), style);
-    } else if (GiNaC::is_a<GiNaC::add>(f)) {
-      s = parenthesized(sumText(f, style), style);
+    if (is_power) {
+      s = powerText(base, exponent, style);
+    } else if (GiNaC::is_a<GiNaC::add>(base)) {
+      s = parenthesized(sumText(base, style), style);
     } else {
-      s = text(f, style);
+      s = text(base, style);
     }
     texts.emplace_back(kindRank(f), s);
   }

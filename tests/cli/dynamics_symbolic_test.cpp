@@ -188,5 +188,5 @@ TEST_CASE("dynamics --symbolic prints the same text on every run", "[cli][symbol
       "dynamics '" + kRobots + "ur5e.yaml' --symbolic --parameters symbolic --json";
   const Result first = runTaskframe(command);
   REQUIRE(first.exit_code == 0);
-  CHECK(runTaskframe(command).out == first.out);
+  for (int run = 0; run < 2; ++run) CHECK(runTaskframe(command).out == first.out);
 }
