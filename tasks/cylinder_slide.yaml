@@ -31,19 +31,15 @@ phases:
   - name: approach             # guarded move down along -z until the plane pushes back
     in_contact: false
     artificial: {v_x: 0, v_y: 0, v_z: -0.01, w_x: 0, w_y: 0, w_z: 0}
-    until: {f_z: {below: -8}}
+    # Contact detection, not a load: the impact tips the base onto its rim, and only the slide's
+    # force-controlled, damped moments bring it back flat (docs/hybrid-control.md, issue 13).
+    until: {f_z: {below: -1}}
   - name: slide                # the hybrid task of the exam
     until: {path: end}
   - name: lift-off
     in_contact: false
     artificial: {v_x: 0, v_y: 0, v_z: 0.02, w_x: 0, w_y: 0, w_z: 0}
     until: {time: 1.0}
-controller:
-  law: decoupled
-  motion: {kp: 400, kd: 40}
-  force: {kp: 0.5, ki: 20, windup: 2.0}
-  force_filter_hz: 50
-  dls_damping: 0.01
 sensor: {bias: [0.3, -0.2, 0.5, 0.01, -0.01, 0.005], noise: {force_sd: 0.05, torque_sd: 0.002},
          filter_hz: 0}
 sim: {dt: 0.001, duration: 14.0}

@@ -160,8 +160,12 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
 
   // The controller (no Bullet inside).
   const task::Path* path = task.path ? &*task.path : nullptr;
-  control::HybridController controller(task.robot, options.T_world_base, payload,
-                                       settings.controller, task.task_frame, path, dt);
+  // The controller's own model: the payload of `controller.model.payload` where the task gives
+  // one (a model error the plant does not share).
+  control::HybridController controller(
+      task.robot, options.T_world_base,
+      control::modelPayload(payload_spec, settings.controller.model_payload), settings.controller,
+      task.task_frame, path, dt);
   control::HybridPhases phases(task, dt);
 
   // The log.
@@ -282,6 +286,10 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
     }
     if (saturated) ++result.saturated_steps;
     const double t1 = cpuMicroseconds();
+    // The plant's unmodelled viscous joint friction (scene.joint_friction): after the motor's
+    // saturation, it is the joint's, not the motor's.
+    const Eigen::VectorXd& friction = settings.scene.joint_friction;
+    if (friction.size() == n) tau -= friction.cwiseProduct(qd);
     robot.applyTorques(tau);
     // Disturbances.
     if (d.plane_drop_time >= 0 && result.plane_dropped_at < 0 &&

@@ -17,11 +17,16 @@ const Eigen::Matrix<double, 6, 1>& WristSensor::read(const Eigen::Matrix<double,
   }
   if (!primed_) {
     out_ = raw;
+    for (auto& d : delayed_) d = raw;
     primed_ = true;
   } else {
     out_ += alpha_ * (raw - out_);
   }
-  return out_;
+  if (settings_.delay_steps == 0) return out_;
+  // A transport delay of delay_steps samples: a ring of the last readings.
+  delayed_[head_] = out_;
+  head_ = (head_ + 1) % (settings_.delay_steps + 1);
+  return delayed_[head_];
 }
 
 }  // namespace taskframe::sim

@@ -36,6 +36,16 @@ GrippedPayload grippedPayload(const task::SceneSettings::Payload& spec) {
   return payload;
 }
 
+GrippedPayload modelPayload(const task::SceneSettings::Payload& spec,
+                            const task::ControllerSettings::ModelPayload& model) {
+  GrippedPayload payload = grippedPayload(spec);
+  const double mass = model.mass.value_or(spec.mass);
+  payload.inertial = model::solidCylinder(mass, spec.radius, spec.height);
+  if (model.com) payload.inertial.com = *model.com;
+  if (model.inertia) payload.inertial.inertia = model.inertia->asDiagonal();
+  return payload;
+}
+
 HybridController::HybridController(const model::RobotModel& robot,
                                    const Eigen::Isometry3d& T_world_base,
                                    const GrippedPayload& payload,
@@ -77,6 +87,7 @@ HybridController::HybridController(const model::RobotModel& robot,
   R_desired_.setIdentity();
   qd_prev_.setZero();
   singular_vector_.setConstant(1.0 / std::sqrt(6.0));
+  for (int j = 0; j < 6; ++j) tau_max_[j] = model_.bodies[j].tau_max;
 }
 
 void HybridController::kinematics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
@@ -167,6 +178,7 @@ void HybridController::reset(const Eigen::VectorXd& q, const Eigen::VectorXd& qd
   qd_prev_ = qd;
   qdd_prev_.setZero();
   restartTargets();
+  integral_motion_world_.setZero();
   filter_primed_ = false;
   wrench_filtered_.setZero();
   dls_steps_ = 0;
@@ -182,7 +194,7 @@ void HybridController::reset(const Eigen::VectorXd& q, const Eigen::VectorXd& qd
 void HybridController::restartTargets() {
   p_desired_ = state_.T_world_task.translation();
   R_desired_ = state_.T_world_payload.linear();
-  integral_.setZero();
+  integral_.setZero();  // the motion integral is kept: what it holds must not drop at a switch
 }
 
 void HybridController::beginTare() {
@@ -262,6 +274,10 @@ const Vector6d& HybridController::step(const Eigen::VectorXd& q, const Eigen::Ve
 
   // Force axes: F* = F_d + K_P (F_d − F̂) + K_I ∫ (F_d − F̂) dt, clamped integral
   // (docs/control-reference.md 3).
+  // Conditional integration (anti-windup against torque saturation; Åström & Murray, Feedback
+  // Systems, 2008, §10.4): this step's integrator updates are undone if τ saturates below.
+  const Vector6d force_integral_before = integral_;
+  const Vector6d motion_integral_before = integral_motion_world_;
   Vector6d& F_star = state_.wrench_command;
   for (int i = 0; i < 6; ++i) {
     if (!command.force[i]) {
@@ -276,12 +292,20 @@ const Vector6d& HybridController::step(const Eigen::VectorXd& q, const Eigen::Ve
         command.wrench_ref[i] + gains_.force_kp[i] * err + gains_.force_ki[i] * integral_[i];
   }
 
+  // Motion axes: PID, a_T = V̇_d + K_d (V_d − V_T) + K_p e_T + K_i ∫ e_T dt, the integral kept in
+  // W (what it holds, a weight error, is fixed in W while T turns along the path). Force axes:
+  // velocity damping a_T = −K_vf V_T (Khatib 1987, §5), zero on a rigid contact.
+  Vector6d e_motion = Vector6d::Zero();
+  for (int i = 0; i < 6; ++i)
+    if (!command.force[i]) e_motion[i] = e[i];
+  integral_motion_world_.noalias() += A * e_motion * dt_;
+  const Vector6d integral_task = A.transpose() * integral_motion_world_;
   Vector6d a_task;
   for (int i = 0; i < 6; ++i) {
     a_task[i] = command.force[i]
-                    ? 0.0
+                    ? -gains_.force_kd[i] * V[i]
                     : command.accel_ref[i] + gains_.motion_kd[i] * (command.twist_ref[i] - V[i]) +
-                          gains_.motion_kp[i] * e[i];
+                          gains_.motion_kp[i] * e[i] + gains_.motion_ki[i] * integral_task[i];
   }
 
   if (gains_.law == task::ControllerSettings::Law::kDecoupled) {
@@ -354,6 +378,13 @@ const Vector6d& HybridController::step(const Eigen::VectorXd& q, const Eigen::Ve
     tau_ += n_;
     state_.dls_active = false;
   }
+  bool saturated = false;
+  for (int j = 0; j < 6; ++j) saturated |= tau_max_[j] > 0 && std::abs(tau_[j]) > tau_max_[j];
+  if (saturated) {
+    integral_ = force_integral_before;
+    integral_motion_world_ = motion_integral_before;
+  }
+  state_.saturated = saturated;
   state_.finite = tau_.allFinite() && state_.wrench_task.allFinite();
   return tau_;
 }

@@ -20,7 +20,8 @@ Vector6d gains(const yaml::Reader& r, const YAML::Node& node, const std::string&
 
 SceneSettings readScene(const yaml::Reader& r, const YAML::Node& node) {
   SceneSettings s;
-  r.expectKeys(node, "scene", {"plane", "payload", "base_ring", "solver_iterations"});
+  r.expectKeys(node, "scene",
+               {"plane", "payload", "base_ring", "solver_iterations", "joint_friction"});
   if (auto plane = r.optional(node, "plane")) {
     r.expectKeys(*plane, "scene.plane", {"height", "friction"});
     if (auto v = r.optional(*plane, "height")) s.plane.height = r.number(*v, "plane height");
@@ -62,26 +63,65 @@ SceneSettings readScene(const yaml::Reader& r, const YAML::Node& node) {
       r.fail(*v, "solver_iterations must be in 1..10000 (got " +
                      std::to_string(s.solver_iterations) + ")");
   }
+  if (auto v = r.optional(node, "joint_friction")) {
+    // One coefficient for every joint or one per joint; the robot's joint count is checked by
+    // the task reader, which knows the robot.
+    s.joint_friction = v->IsScalar()
+                           ? Eigen::VectorXd::Constant(1, r.nonNegative(*v, "joint_friction"))
+                           : r.vector(*v, "joint_friction");
+    for (int i = 0; i < s.joint_friction.size(); ++i) {
+      if (s.joint_friction[i] < 0)
+        r.fail(v->IsScalar() ? *v : (*v)[i], "joint_friction must be >= 0 N·m·s/rad (got " +
+                                                 std::to_string(s.joint_friction[i]) + ")");
+    }
+  }
   return s;
+}
+
+/// `controller.model`: the controller's own model where it differs from the plant.
+void readModel(const yaml::Reader& r, const YAML::Node& node, ControllerSettings& c) {
+  r.expectKeys(node, "controller.model", {"payload"});
+  if (auto p = r.optional(node, "payload")) {
+    r.expectKeys(*p, "controller.model.payload", {"mass", "com", "inertia"});
+    if (auto v = r.optional(*p, "mass"))
+      c.model_payload.mass = r.positive(*v, "model payload mass");
+    if (auto v = r.optional(*p, "com")) c.model_payload.com = r.vector(*v, "model payload com", 3);
+    if (auto v = r.optional(*p, "inertia")) {
+      r.expectKeys(*v, "controller.model.payload.inertia", {"ixx", "iyy", "izz"});
+      Eigen::Vector3d I;
+      const char* keys[3] = {"ixx", "iyy", "izz"};
+      for (int i = 0; i < 3; ++i)
+        I[i] = r.positive(r.require(*v, keys[i], "controller.model.payload.inertia"), keys[i]);
+      c.model_payload.inertia = I;
+    }
+  }
 }
 
 ControllerSettings readController(const yaml::Reader& r, const YAML::Node& node) {
   ControllerSettings c;
   r.expectKeys(node, "controller",
                {"law", "motion", "force", "force_filter_hz", "dls_damping",
-                "disturbance_compensation", "disturbance_filter_hz"});
+                "disturbance_compensation", "disturbance_filter_hz", "model"});
   if (auto v = r.optional(node, "law")) {
     c.law = r.choice(*v, "controller law", {"decoupled", "raibert-craig"}) == "decoupled"
                 ? ControllerSettings::Law::kDecoupled
                 : ControllerSettings::Law::kRaibertCraig;
   }
   if (auto m = r.optional(node, "motion")) {
-    r.expectKeys(*m, "controller.motion", {"kp", "kd"});
+    r.expectKeys(*m, "controller.motion", {"kp", "kd", "ki"});
     if (auto v = r.optional(*m, "kp")) c.motion_kp = gains(r, *v, "motion kp");
     if (auto v = r.optional(*m, "kd")) c.motion_kd = gains(r, *v, "motion kd");
+    if (auto v = r.optional(*m, "ki")) {
+      c.motion_ki = gains(r, *v, "motion ki");
+    } else if (r.optional(*m, "kp") || r.optional(*m, "kd")) {
+      // Hand-written K_p, K_d without K_i: the PD as written (the default K_i belongs to the
+      // default K_p, K_d; with others it may not even be stable: Routh needs K_i < K_p K_d).
+      c.motion_ki.setZero();
+    }
   }
   if (auto f = r.optional(node, "force")) {
-    r.expectKeys(*f, "controller.force", {"kp", "ki", "windup"});
+    r.expectKeys(*f, "controller.force", {"kp", "ki", "kd", "windup"});
+    if (auto v = r.optional(*f, "kd")) c.force_kd = gains(r, *v, "force kd");
     if (auto v = r.optional(*f, "kp")) c.force_kp = gains(r, *v, "force kp");
     if (auto v = r.optional(*f, "ki")) c.force_ki = gains(r, *v, "force ki");
     if (auto v = r.optional(*f, "windup")) c.force_windup = gains(r, *v, "force windup");
@@ -93,12 +133,13 @@ ControllerSettings readController(const yaml::Reader& r, const YAML::Node& node)
     c.disturbance_compensation = r.boolean(*v, "disturbance_compensation");
   if (auto v = r.optional(node, "disturbance_filter_hz"))
     c.disturbance_filter_hz = r.positive(*v, "disturbance_filter_hz");
+  if (auto v = r.optional(node, "model")) readModel(r, *v, c);
   return c;
 }
 
 SensorSettings readSensor(const yaml::Reader& r, const YAML::Node& node) {
   SensorSettings s;
-  r.expectKeys(node, "sensor", {"bias", "noise", "filter_hz"});
+  r.expectKeys(node, "sensor", {"bias", "noise", "filter_hz", "delay_steps"});
   if (auto v = r.optional(node, "bias")) s.bias = r.vector(*v, "sensor bias", 6);
   if (auto n = r.optional(node, "noise")) {
     r.expectKeys(*n, "sensor.noise", {"force_sd", "torque_sd"});
@@ -106,6 +147,13 @@ SensorSettings readSensor(const yaml::Reader& r, const YAML::Node& node) {
     if (auto v = r.optional(*n, "torque_sd")) s.noise_torque_sd = r.nonNegative(*v, "torque_sd");
   }
   if (auto v = r.optional(node, "filter_hz")) s.filter_hz = r.nonNegative(*v, "sensor filter_hz");
+  if (auto v = r.optional(node, "delay_steps")) {
+    s.delay_steps = r.integer(*v, "sensor delay_steps");
+    if (s.delay_steps < 0 || s.delay_steps > SensorSettings::kMaxDelaySteps)
+      r.fail(*v, "sensor delay_steps must be in 0.." +
+                     std::to_string(SensorSettings::kMaxDelaySteps) + " (got " +
+                     std::to_string(s.delay_steps) + ")");
+  }
   return s;
 }
 

@@ -754,6 +754,14 @@ HybridTask readHybridTask(const Reader& r) {
   task.robot_path = r.relativePath(r.require(root, "robot", "the task"), "robot");
   task.robot = model::readRobot(task.robot_path);
   task.settings = readHybridSettings(r, root);
+  Eigen::VectorXd& friction = task.settings.scene.joint_friction;
+  if (friction.size() == 1) {
+    friction = Eigen::VectorXd::Constant(task.robot.dof(), friction[0]);
+  } else if (friction.size() > 0 && friction.size() != task.robot.dof()) {
+    r.fail(r.require(r.require(root, "scene", "the task"), "joint_friction", "scene"),
+           "joint_friction has " + std::to_string(friction.size()) + " entries; the robot has " +
+               std::to_string(task.robot.dof()) + " joints");
+  }
 
   bool scene_friction_written = false;
   if (auto scene = r.optional(root, "scene")) {

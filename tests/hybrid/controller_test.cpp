@@ -6,6 +6,7 @@
 #include "hybrid_fixture.hpp"
 #include "support/allocation_counter.hpp"
 #include "taskframe/control/hybrid_controller.hpp"
+#include "taskframe/dynamics/crba.hpp"
 #include "taskframe/dynamics/dynamics.hpp"
 #include "taskframe/kinematics/jacobian.hpp"
 #include "taskframe/model/payload.hpp"
@@ -114,4 +115,53 @@ TEST_CASE(
           }) == 0);
     CHECK(std::isfinite(sink));
   }
+}
+
+TEST_CASE("near the wrist singularity the joint acceleration is the damped least-squares one") {
+  // UR5e wrist singularity: q5 = 0 aligns the axes of joints 4 and 6, so J_o loses rank. Close to
+  // it (q5 = 1e-4 rad) σ_min(J_o) is below the DLS threshold ε = 0.02 (docs/hybrid-control.md,
+  // "The law" step 4) and q̈* = Σ σ_i / (σ_i² + λ²) v_i u_iᵀ b with λ² = λ_max² (1 − (σ_min/ε)²)
+  // (Chiaverini 1997), computed here from the SVD — a second algorithm to the controller's
+  // Cholesky solve of (J Jᵀ + λ² I) y = b.
+  const task::HybridTask task = hybrid_test::taskWithPath("");
+  const task::ControllerSettings gains = task.settings.controller;
+  control::HybridController c(task.robot, Eigen::Isometry3d::Identity(), payloadOf(task), gains,
+                              task.task_frame, nullptr, 0.001);
+  Eigen::VectorXd q = someQ();
+  q[4] = 1e-4;
+  const Eigen::VectorXd qd = Eigen::VectorXd::Zero(6);
+  c.reset(q, qd, control::Vector6d::Zero());
+  control::AxisCommand command;  // every axis motion-controlled, at rest: a_T = V̇_d
+  command.accel_ref << 0.2, -0.1, 0.3, 0.5, -0.4, 0.6;
+  // σ_min is tracked by one power iteration per step: 50 steps at this q let it converge.
+  control::Vector6d tau;
+  for (int i = 0; i < 50; ++i) tau = c.step(q, qd, control::Vector6d::Zero(), command);
+  REQUIRE(c.state().dls_active);
+  CHECK(c.dlsSteps() > 0);
+
+  model::Workspace ws(c.model());
+  const Eigen::Vector3d p_link = model::toolPointInLastLink(
+      c.model(), payloadOf(task).T_tool_payload * payloadOf(task).p_payload_base);
+  const Eigen::MatrixXd J = kinematics::pointJacobian(c.model(), ws, q, 5, p_link);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::VectorXd sigma = svd.singularValues();
+  constexpr double kEpsilon = 0.02;
+  REQUIRE(sigma[5] < kEpsilon);
+  CHECK(c.state().sigma_min == Approx(sigma[5]).epsilon(1e-9));
+  const double ratio = sigma[5] / kEpsilon;
+  const double lambda2 = gains.dls_damping * gains.dls_damping * (1 - ratio * ratio);
+  const Eigen::Matrix3d R = task.task_frame.R_world_task;
+  Eigen::VectorXd b(6);
+  b << R * command.accel_ref.head<3>(), R * command.accel_ref.tail<3>();
+  Eigen::VectorXd qdd = Eigen::VectorXd::Zero(6);
+  for (int i = 0; i < 6; ++i)
+    qdd += sigma[i] / (sigma[i] * sigma[i] + lambda2) * svd.matrixV().col(i) *
+           svd.matrixU().col(i).dot(b);
+  const Eigen::MatrixXd M = dynamics::crba(c.model(), ws, q);
+  const Eigen::VectorXd g = dynamics::gravity(c.model(), ws, q);
+  const Eigen::VectorXd expected = M * qdd + g;
+  CHECK((tau - expected).norm() <= 1e-9 * expected.norm());
+  // The undamped solution J⁻¹ b is much larger: damping is what keeps τ bounded here.
+  const Eigen::VectorXd qdd_exact = J.fullPivLu().solve(b);
+  CHECK(qdd_exact.norm() > 3 * qdd.norm());
 }

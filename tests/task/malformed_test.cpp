@@ -419,3 +419,43 @@ TEST_CASE("Friction on the plane: tangential natural constraints must be written
       "8:12: error: axis x has no natural constraint: write v_x or f_x under "
       "constraints.natural (contact 'face-on-plane' with friction 0.3 implies none on this axis)");
 }
+
+TEST_CASE("The plant/model split keys (issue 13) are read or refused at their position") {
+  struct Case {
+    std::string line;   // appended as line 11
+    std::string token;  // where the error must point
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {"scene: {joint_friction: [0.1, 0.2]}", "[0.1",
+       "joint_friction has 2 entries; the robot has 6 joints"},
+      {"scene: {joint_friction: [0.1, 0.1, -0.2, 0.1, 0.1, 0.1]}", "-0.2",
+       "joint_friction must be >= 0"},
+      {"controller: {model: {payload: {mass: 0.4, colour: red}}}", "colour",
+       "unknown key 'colour' in controller.model.payload"},
+      {"controller: {model: {payload: {inertia: {ixx: 0.001}}}}", "{ixx", "missing key 'iyy'"},
+      {"controller: {model: {robot: r.yaml}}", "robot", "unknown key 'robot' in controller.model"},
+      {"sensor: {delay_steps: 11}", "11}", "sensor delay_steps must be in 0..10 (got 11)"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.line);
+    const std::string error = errorOf(edited({{11, c.line}}));
+    const std::string where = "11:" + std::to_string(c.line.find(c.token) + 1) + ": error: ";
+    CHECK(error.rfind(where, 0) == 0);
+    CHECK(error.find(c.message) != std::string::npos);
+    INFO(error);
+  }
+  const task::HybridTask t = task::readHybridTask(yaml::Reader::fromString(
+      edited({{11,
+               "controller: {model: {payload: {mass: 0.4, com: [0, 0, 0.01], inertia: {ixx: "
+               "0.001, iyy: 0.002, izz: 0.0005}}}}"},
+              {12, "scene: {joint_friction: 0.3}"},
+              {13, "sensor: {delay_steps: 1}"}}),
+      kFile));
+  const task::ControllerSettings::ModelPayload& m = t.settings.controller.model_payload;
+  CHECK(m.mass.value() == 0.4);
+  CHECK(m.com.value() == Eigen::Vector3d(0, 0, 0.01));
+  CHECK(m.inertia.value() == Eigen::Vector3d(0.001, 0.002, 0.0005));
+  CHECK(t.settings.scene.joint_friction == Eigen::VectorXd::Constant(6, 0.3));
+  CHECK(t.settings.sensor.delay_steps == 1);
+}

@@ -42,6 +42,11 @@ struct GrippedPayload {
 /// centre (the task origin) is at z = −height/2 in the payload frame.
 GrippedPayload grippedPayload(const task::SceneSettings::Payload& spec);
 
+/// The payload as the controller's model has it: the task's cylinder with the fields of
+/// `controller.model.payload` that are set (mass, COM, principal inertia) replacing the plant's.
+GrippedPayload modelPayload(const task::SceneSettings::Payload& spec,
+                            const task::ControllerSettings::ModelPayload& model);
+
 /// What the phase sequencer asks of the controller for one step, per axis of T.
 struct AxisCommand {
   std::array<bool, 6> force{};             ///< S_f diagonal: true = force-controlled
@@ -71,7 +76,8 @@ struct ControllerState {
   double path_error = 0;       ///< m, |lateral offset|
   double sigma_min = 0;        ///< smallest singular value of J_o (power-iteration estimate)
   bool dls_active = false;
-  bool finite = true;  ///< false when a NaN or Inf appeared (the runner stops)
+  bool saturated = false;  ///< τ exceeded a joint's tau_max (the integrators held this step)
+  bool finite = true;      ///< false when a NaN or Inf appeared (the runner stops)
 };
 
 class HybridController {
@@ -146,7 +152,9 @@ class HybridController {
   Vector6d singular_vector_;  // right singular vector estimate of σ_min
   Eigen::Vector3d p_desired_;
   Eigen::Matrix3d R_desired_;
-  Vector6d integral_ = Vector6d::Zero();
+  Vector6d integral_ = Vector6d::Zero();               // ∫ (F_d − F̂) dt, T axes
+  Vector6d integral_motion_world_ = Vector6d::Zero();  // ∫ A S_v e_T dt, W axes (m·s, rad·s)
+  Vector6d tau_max_ = Vector6d::Zero();                // N·m, 0 = unlimited
   Vector6d wrench_filtered_ = Vector6d::Zero();
   Eigen::Vector3d disturbance_force_world_ = Eigen::Vector3d::Zero();  // its own low-pass, W
   bool filter_primed_ = false;

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <optional>
 
 #include "taskframe/yaml/reader.hpp"
 
@@ -47,6 +48,9 @@ struct SceneSettings {
   /// contact fidelity. 10 keeps the main task 20× faster than real time; the decoupling
   /// measurements need about 100 for a rigid contact (docs/hybrid-control.md, "Plant fidelity").
   int solver_iterations = 10;
+  /// Viscous friction in the plant's joints (N·m·s/rad per joint, τ_friction = −b q̇): a plant
+  /// effect the controller's model does not have (issue 13's model errors). Empty = none.
+  Eigen::VectorXd joint_friction;
 };
 
 /// `controller:` — gains of the hybrid law (docs/control-reference.md). Axis order [x y z rx ry
@@ -58,10 +62,23 @@ struct ControllerSettings {
     kRaibertCraig,  ///< τ = J_oᵀ A (S_v K (x_d − x) + S_f F*) + g(q), no decoupling
   };
   Law law = Law::kDecoupled;
-  Vector6d motion_kp = Vector6d::Constant(400.0);  ///< 1/s² on motion axes
-  Vector6d motion_kd = Vector6d::Constant(40.0);   ///< 1/s on motion axes
-  Vector6d force_kp = Vector6d::Constant(0.5);     ///< dimensionless, on force axes
-  Vector6d force_ki = Vector6d::Constant(20.0);    ///< 1/s, on force axes
+  /// Motion axes' PID, a_T = V̇_d + K_d ė + K_p e + K_i ∫ e dt. Defaults: the closed loop
+  /// ë + K_d ė + K_p e + K_i ∫ e = 0 with a triple pole at −ω_m, (s + ω_m)³, ω_m = kMotionBandwidth
+  /// (docs/hybrid-control.md, "Default gains").
+  static constexpr double kMotionBandwidth = 25.0;                                   ///< rad/s
+  Vector6d motion_kp = Vector6d::Constant(3 * kMotionBandwidth * kMotionBandwidth);  ///< 1/s²
+  Vector6d motion_kd = Vector6d::Constant(3 * kMotionBandwidth);                     ///< 1/s
+  /// 1/s³. The integral is kept across phase switches, so what it holds — a model error: a
+  /// heavier payload's weight — does not drop when the desired pose restarts
+  /// (docs/hybrid-control.md, "Integral action on the motion axes"). When a file gives K_p or
+  /// K_d but not K_i, K_i = 0.
+  Vector6d motion_ki = Vector6d::Constant(kMotionBandwidth * kMotionBandwidth * kMotionBandwidth);
+  Vector6d force_kp = Vector6d::Constant(0.5);   ///< dimensionless, on force axes
+  Vector6d force_ki = Vector6d::Constant(20.0);  ///< 1/s, on force axes
+  /// 1/s, on force axes: a_T = −K_vf V_T there (Khatib 1987, §5: the force-controlled
+  /// directions get velocity damping), zero on a rigid contact, it damps a payload that rocks on
+  /// its rim or a compliant contact.
+  Vector6d force_kd = Vector6d::Constant(40.0);
   /// |∫ (F_d − F̂) dt| is clamped to this (N·s, N·m·s), per axis: the anti-windup limit.
   Vector6d force_windup = Vector6d::Constant(2.0);
   double force_filter_hz = 50.0;  ///< cutoff of the first-order low-pass on the estimated wrench
@@ -73,6 +90,15 @@ struct ControllerSettings {
   bool disturbance_compensation = false;
   /// Cutoff (Hz) of the first-order low-pass on the force that disturbance_compensation cancels.
   double disturbance_filter_hz = 20.0;
+  /// `controller.model.payload`: the payload as the controller's model has it, when it differs
+  /// from the plant's `scene.payload` (robustness tests). Unset fields follow scene.payload.
+  struct ModelPayload {
+    std::optional<double> mass;              ///< kg, > 0
+    std::optional<Eigen::Vector3d> com;      ///< m, payload frame (default: the centre)
+    std::optional<Eigen::Vector3d> inertia;  ///< kg·m², principal moments about the COM, payload
+                                             ///< axes (default: the solid cylinder of `mass`)
+  };
+  ModelPayload model_payload;
 };
 
 /// `sensor:` — the wrist force/torque sensor model.
@@ -81,6 +107,9 @@ struct SensorSettings {
   double noise_force_sd = 0.0;       ///< N, white Gaussian per force component
   double noise_torque_sd = 0.0;      ///< N·m, per torque component
   double filter_hz = 0.0;            ///< first-order low-pass cutoff inside the sensor; 0 = none
+  static constexpr int kMaxDelaySteps = 10;
+  /// Whole sampling periods between the wrench and its reading (a transport delay), 0..10.
+  int delay_steps = 0;
 };
 
 /// `sim:` — the simulation run.

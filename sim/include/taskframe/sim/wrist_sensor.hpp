@@ -1,9 +1,11 @@
 #pragma once
 /// @file The wrist force/torque sensor model: the exact weld wrench plus a constant bias, white
-/// Gaussian noise and an optional first-order low-pass (the task's `sensor:` section). Readings
-/// are the wrench the payload applies to the flange, tool axes, about the tool origin.
+/// Gaussian noise, an optional first-order low-pass and an optional delay of whole samples (the
+/// task's `sensor:` section). Readings are the wrench the payload applies to the flange, tool axes,
+/// about the tool origin.
 
 #include <Eigen/Core>
+#include <array>
 #include <random>
 
 #include "taskframe/task/hybrid_settings.hpp"
@@ -25,6 +27,8 @@ class WristSensor {
   std::mt19937 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
   Eigen::Matrix<double, 6, 1> out_ = Eigen::Matrix<double, 6, 1>::Zero();
+  std::array<Eigen::Matrix<double, 6, 1>, task::SensorSettings::kMaxDelaySteps + 1> delayed_{};
+  int head_ = 0;
 };
 
 }  // namespace taskframe::sim

@@ -1,0 +1,137 @@
+// Issue 13: the rows of its table, each a one-value change of tasks/cylinder_slide.yaml that used
+// to lose the contact, now meeting the envelope's targets on Bullet's ground truth, with the
+// controller's defaults. Short runs: the corner path (about 2 s of slide).
+#include <catch2/catch.hpp>
+#include <utility>
+#include <vector>
+
+#include "hybrid_fixture.hpp"
+
+using namespace taskframe;
+using namespace hybrid_test;
+
+namespace {
+
+using Edits = std::vector<std::pair<std::string, std::string>>;
+
+/// tasks/cylinder_slide.yaml with each `from` text replaced by its `to` (each must occur) and the
+/// corner path, read through the real reader; a short tare unless `file_tare`.
+task::HybridTask variant(const Edits& edits, bool file_tare = false) {
+  std::string text = readText(taskFile());
+  for (const auto& [from, to] : edits) {
+    const std::size_t at = text.find(from);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, from.size(), to);
+  }
+  const std::string key = "points: [[";
+  const std::size_t a = text.find(key);
+  const std::size_t b = text.find("]]", a);
+  std::ostringstream edited;
+  edited << text.substr(0, a) << "points: " << kCornerPath << text.substr(b + 2);
+  const auto reader = yaml::Reader::fromString(edited.str(), taskFile());
+  task::HybridTask task = task::readHybridTask(reader);
+  if (!file_tare) task.phases[0].until.threshold = 0.2;  // short tare
+  return task;
+}
+
+/// The envelope's targets (issue 13) in the contact phases after 0.3 s: f_z rms ≤ max(2 % |f_z|,
+/// 0.05 N), max ≤ max(10 % |f_z|, 0.3 N); path error ≤ 1 mm; contact never lost; tilt ≤ 0.1°;
+/// no torque saturation.
+struct Verdict {
+  bool met = false;
+  std::string why;
+};
+
+Verdict envelopeTargets(const task::HybridTask& task, const sim::HybridRunResult& run) {
+  std::ostringstream why;
+  if (run.contact_lost) why << "contact lost at " << run.contact_lost_at << " s; ";
+  if (run.saturated_steps > 0) why << run.saturated_steps << " saturated steps; ";
+  const sim::HybridEvaluation ev = sim::evaluateHybrid(task, run, 0.3);
+  for (const sim::AxisStat& a : ev.artificial) {
+    if (a.quantity != "f_z") continue;
+    const double f = std::abs(a.reference);
+    if (!(a.rms_error <= std::max(0.02 * f, 0.05))) why << "f_z rms " << a.rms_error << " N; ";
+    if (!(a.max_error <= std::max(0.1 * f, 0.3))) why << "f_z max " << a.max_error << " N; ";
+  }
+  if (!(ev.path_error_max <= 1e-3)) why << "path error " << ev.path_error_max << " m; ";
+  if (!(ev.contact_lost_time == 0)) why << "no contact for " << ev.contact_lost_time << " s; ";
+  if (!(ev.tilt_max <= 0.1 * M_PI / 180)) why << "tilt " << ev.tilt_max << " rad; ";
+  if (ev.samples < 1000) why << "only " << ev.samples << " samples; ";
+  return {why.str().empty(), why.str()};
+}
+
+void requireEnvelope(const Edits& edits) {
+  const task::HybridTask task = variant(edits);
+  const sim::HybridRunResult run = sim::runHybrid(task, shortOptions(-1));
+  REQUIRE_FALSE(run.unreachable);
+  REQUIRE_FALSE(run.diverged);
+  const Verdict v = envelopeTargets(task, run);
+  INFO(v.why);
+  CHECK(v.met);
+}
+
+}  // namespace
+
+TEST_CASE("a light normal force (f_z -4 N, -2 N) keeps the base flat on the plane") {
+  // Used to rock rim to rim after the impact and lose the contact (docs/hybrid-control.md,
+  // "Why the task failed near its shipped values").
+  requireEnvelope({{"f_z: -10", "f_z: -4"}});
+  requireEnvelope({{"f_z: -10", "f_z: -2"}});
+}
+
+TEST_CASE("without the force axes' damping the light-force task loses the contact") {
+  // The control experiment of the test above: the same task with force.kd = 0 (Khatib's −Λ K_vf ẋ
+  // removed) rocks on the base's rim and fails.
+  const task::HybridTask task =
+      variant({{"f_z: -10", "f_z: -4"}, {"sim: {", "controller: {force: {kd: 0}}\nsim: {"}});
+  const sim::HybridRunResult run = sim::runHybrid(task, shortOptions(-1));
+  CHECK_FALSE(envelopeTargets(task, run).met);
+}
+
+TEST_CASE("a light payload (0.2 kg) meets the envelope's targets") {
+  requireEnvelope({{"mass: 0.8", "mass: 0.2"}});
+}
+
+TEST_CASE("a narrow base (radius 3 cm, 2 cm; 3 cm with 1.4 kg) meets the envelope's targets") {
+  requireEnvelope({{"radius: 0.04", "radius: 0.03"}});
+  requireEnvelope({{"radius: 0.04", "radius: 0.02"}});
+  requireEnvelope({{"radius: 0.04", "radius: 0.03"}, {"mass: 0.8", "mass: 1.4"}});
+}
+
+TEST_CASE("a controller model 2x lighter than the plant's payload: no drop at the tare switch") {
+  // The plant carries 0.8 kg, the controller's model 0.4 kg. The PD holds the missing weight with
+  // a position error; the switch tare → approach restarts the desired pose and the payload fell
+  // (the issue: 264 N impact). The motion integral takes the load over from the position error
+  // during the file's 0.5 s tare (its slowest pole is at −25/s), and it survives the switch.
+  const task::HybridTask task =
+      variant({{"sim: {", "controller: {model: {payload: {mass: 0.4}}}\nsim: {"}}, true);
+  REQUIRE(task.settings.controller.model_payload.mass.value() == 0.4);
+  // 1 cm above the plane as the file starts: the sag under the missing weight (about 3 mm before
+  // the integral takes it up) must not touch the plane during the tare.
+  sim::HybridRunOptions options = shortOptions(-1);
+  options.start_clearance = 0.01;
+  const sim::HybridRunResult run = sim::runHybrid(task, options);
+  REQUIRE(run.phases.size() >= 2);
+  const double t_switch = run.phases[1].start;
+  // The approach's reference is −1 cm/s, blended from the measured 0 over 0.1 s: the vertical
+  // speed stays within 2 mm/s of its reference after the switch (closed form of a jump-free
+  // switch: no error to recover), where the drop gives about 10 mm/s (the test below).
+  CHECK(maxAbs(run.log, "v_z", t_switch, t_switch + 0.3, "v_z_ref") <= 2e-3);
+  const Verdict v = envelopeTargets(task, run);
+  INFO(v.why);
+  CHECK(v.met);
+}
+
+TEST_CASE("without the motion integral the payload drops at the tare switch") {
+  // The control experiment of the test above: motion.ki = 0.
+  const task::HybridTask task = variant(
+      {{"sim: {", "controller: {motion: {ki: 0}, model: {payload: {mass: 0.4}}}\nsim: {"}}, true);
+  // 1 cm above the plane as the file starts: the sag under the missing weight (about 3 mm before
+  // the integral takes it up) must not touch the plane during the tare.
+  sim::HybridRunOptions options = shortOptions(-1);
+  options.start_clearance = 0.01;
+  const sim::HybridRunResult run = sim::runHybrid(task, options);
+  REQUIRE(run.phases.size() >= 2);
+  const double t_switch = run.phases[1].start;
+  CHECK(maxAbs(run.log, "v_z", t_switch, t_switch + 0.3, "v_z_ref") > 5e-3);
+}
