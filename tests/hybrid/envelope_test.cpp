@@ -92,7 +92,7 @@ TEST_CASE("a light payload (0.2 kg) meets the envelope's targets") {
   requireEnvelope({{"mass: 0.8", "mass: 0.2"}});
 }
 
-TEST_CASE("a narrow base (radius 3 cm, 2 cm; 3 cm with 1.4 kg) meets the envelope's targets") {
+TEST_CASE("a narrow base (radius 3 cm, 2 cm, and 3 cm with 1.4 kg) meets the envelope's targets") {
   requireEnvelope({{"radius: 0.04", "radius: 0.03"}});
   requireEnvelope({{"radius: 0.04", "radius: 0.02"}});
   requireEnvelope({{"radius: 0.04", "radius: 0.03"}, {"mass: 0.8", "mass: 1.4"}});

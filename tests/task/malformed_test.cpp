@@ -433,7 +433,8 @@ TEST_CASE("The plant/model split keys (issue 13) are read or refused at their po
        "joint_friction must be >= 0"},
       {"controller: {model: {payload: {mass: 0.4, colour: red}}}", "colour",
        "unknown key 'colour' in controller.model.payload"},
-      {"controller: {model: {payload: {inertia: {ixx: 0.001}}}}", "{ixx", "missing key 'iyy'"},
+      {"controller: {model: {payload: {inertia: {ixx: 0.001}}}}", "{ixx",
+       "missing 'iyy' in controller.model.payload.inertia"},
       {"controller: {model: {robot: r.yaml}}", "robot", "unknown key 'robot' in controller.model"},
       {"sensor: {delay_steps: 11}", "11}", "sensor delay_steps must be in 0..10 (got 11)"},
   };
