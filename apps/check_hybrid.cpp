@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "taskframe/task/describe.hpp"
 #include "taskframe/task/hybrid_task.hpp"
+#include "taskframe/task/hybrid_task_reader.hpp"
 
 namespace taskframe::app {
 namespace {

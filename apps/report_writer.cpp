@@ -11,6 +11,7 @@
 
 #include "json.hpp"
 #include "report.hpp"
+#include "taskframe/yaml/reader.hpp"
 #include "taskframe/yaml/spec_error.hpp"
 
 namespace taskframe::app {

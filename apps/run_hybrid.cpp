@@ -15,6 +15,7 @@
 #include "taskframe/sim/hybrid_run.hpp"
 #include "taskframe/sim/replay_recorder.hpp"
 #include "taskframe/task/hybrid_task.hpp"
+#include "taskframe/task/hybrid_task_reader.hpp"
 
 namespace taskframe::app {
 namespace {

@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "taskframe/control/regulation_bounds.hpp"
 #include "taskframe/control/regulation_task.hpp"
+#include "taskframe/control/regulation_task_reader.hpp"
 #include "taskframe/sim/regulation_run.hpp"
 
 namespace taskframe::app {

@@ -4,10 +4,10 @@
 
 #include "commands.hpp"
 #include "report.hpp"
-#include "taskframe/control/regulation_task.hpp"
+#include "taskframe/control/regulation_task_reader.hpp"
 #include "taskframe/model/robot_reader.hpp"
 #include "taskframe/redundancy/kinematic_task_reader.hpp"
-#include "taskframe/task/hybrid_task.hpp"
+#include "taskframe/task/hybrid_task_reader.hpp"
 #include "taskframe/timing/time_scaling_task_reader.hpp"
 
 namespace taskframe::app {

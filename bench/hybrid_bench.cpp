@@ -10,6 +10,8 @@
 #include "taskframe/model/payload.hpp"
 #include "taskframe/sim/hybrid_run.hpp"
 #include "taskframe/task/hybrid_task.hpp"
+#include "taskframe/task/hybrid_task_reader.hpp"
+#include "taskframe/yaml/reader.hpp"
 
 namespace {
 

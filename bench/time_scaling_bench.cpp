@@ -7,6 +7,7 @@
 #include "taskframe/timing/time_scaling.hpp"
 #include "taskframe/timing/time_scaling_task_reader.hpp"
 #include "taskframe/timing/topp.hpp"
+#include "taskframe/yaml/reader.hpp"
 
 namespace {
 

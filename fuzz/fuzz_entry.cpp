@@ -4,11 +4,12 @@
 #include <string>
 
 #include "taskframe/campaign/campaign_reader.hpp"
-#include "taskframe/control/regulation_task.hpp"
+#include "taskframe/control/regulation_task_reader.hpp"
 #include "taskframe/model/robot_reader.hpp"
 #include "taskframe/redundancy/kinematic_task_reader.hpp"
-#include "taskframe/task/hybrid_task.hpp"
+#include "taskframe/task/hybrid_task_reader.hpp"
 #include "taskframe/timing/time_scaling_task_reader.hpp"
+#include "taskframe/yaml/reader.hpp"
 
 namespace taskframe::fuzz {
 namespace {

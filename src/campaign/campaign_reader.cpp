@@ -4,6 +4,8 @@
 #include <limits>
 #include <string>
 
+#include "taskframe/yaml/reader.hpp"
+
 namespace taskframe::campaign {
 namespace {
 
@@ -134,6 +136,10 @@ Campaign readCampaign(const yaml::Reader& r) {
     c.samples = static_cast<int>(product);
   }
   return c;
+}
+
+Campaign readCampaign(const std::filesystem::path& file) {
+  return readCampaign(yaml::Reader::load(file));
 }
 
 }  // namespace taskframe::campaign

@@ -6,10 +6,12 @@
 #include <numbers>
 #include <sstream>
 
+#include "taskframe/control/regulation_task_reader.hpp"
 #include "taskframe/kinematics/forward_kinematics.hpp"
 #include "taskframe/kinematics/jacobian.hpp"
 #include "taskframe/model/robot_reader.hpp"
 #include "taskframe/model/workspace.hpp"
+#include "taskframe/yaml/reader.hpp"
 
 namespace taskframe::control {
 namespace {
@@ -266,6 +268,10 @@ RegulationTask readRegulationTask(const yaml::Reader& r) {
     task.laws.push_back(spec);
   }
   return task;
+}
+
+RegulationTask readRegulationTask(const std::filesystem::path& file) {
+  return readRegulationTask(yaml::Reader::load(file));
 }
 
 }  // namespace taskframe::control

@@ -44,7 +44,7 @@ double kineticEnergy(const model::RobotModel& model, model::Workspace& ws,
     ws.theta_dot.noalias() = model.theta_from_q * qd;
   }
   ws.theta_ddot.setZero();
-  forwardPass(model, ws, false);
+  kinematics::linkVelocitiesAndAccelerations(model, ws, false);
   double energy = 0;
   for (int i = 0; i < model.dof(); ++i) {
     const model::Inertial& in = model.bodies[i].inertial;

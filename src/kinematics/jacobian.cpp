@@ -1,6 +1,5 @@
 #include "taskframe/kinematics/jacobian.hpp"
 
-#include "taskframe/dynamics/rnea.hpp"
 #include "taskframe/kinematics/forward_kinematics.hpp"
 
 namespace taskframe::kinematics {
@@ -46,7 +45,7 @@ spatial::Vector6d jdotQdotAtJointFramePoint(const model::RobotModel& model, mode
     ws.theta_dot.noalias() = model.theta_from_q * qd;
   }
   ws.theta_ddot.setZero();
-  dynamics::forwardPass(model, ws, false);
+  linkVelocitiesAndAccelerations(model, ws, false);
   const Eigen::Vector3d& w = ws.omega[body];
   const Eigen::Vector3d a_point = ws.acceleration[body] + ws.omega_dot[body].cross(point_joint) +
                                   w.cross(w.cross(point_joint));

@@ -3,6 +3,8 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
+#include "taskframe/yaml/reader.hpp"
+
 namespace taskframe::model {
 namespace {
 

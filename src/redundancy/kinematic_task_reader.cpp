@@ -7,6 +7,7 @@
 
 #include "taskframe/model/robot_reader.hpp"
 #include "taskframe/model/workspace.hpp"
+#include "taskframe/yaml/reader.hpp"
 
 namespace taskframe::redundancy {
 namespace {
@@ -234,6 +235,10 @@ KinematicTask readKinematicTask(const yaml::Reader& reader) {
     }
   }
   return out;
+}
+
+KinematicTask readKinematicTask(const std::filesystem::path& file) {
+  return readKinematicTask(yaml::Reader::load(file));
 }
 
 }  // namespace taskframe::redundancy

@@ -1,12 +1,12 @@
 // Reader of `coupling:` (coupling_request.hpp).
+#include "coupling_reader.hpp"
+
 #include <array>
 #include <optional>
 #include <string>
 
 #include "base_support.hpp"
 #include "number_text.hpp"
-#include "taskframe/task/coupling_request.hpp"
-#include "taskframe/task/hybrid_task.hpp"
 
 namespace taskframe::task {
 namespace {

@@ -1,9 +1,9 @@
 // Reader of the scene/controller/sensor/sim sections of a hybrid task (hybrid_settings.hpp).
 // The hybrid engineer may add keys here: see the header's note.
+#include "hybrid_settings_reader.hpp"
+
 #include <cmath>
 #include <sstream>
-
-#include "taskframe/task/hybrid_settings.hpp"
 
 namespace taskframe::task {
 namespace {

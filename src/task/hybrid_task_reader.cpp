@@ -1,6 +1,8 @@
 // readHybridTask: YAML → validated HybridTask (docs/design.md "Task files", issue 3). Every rule of
 // the task frame formalism that can be checked before anything moves is checked here, each
 // with an error at the node that breaks it.
+#include "taskframe/task/hybrid_task_reader.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
@@ -10,9 +12,11 @@
 #include <stdexcept>
 
 #include "base_support.hpp"
+#include "coupling_reader.hpp"
+#include "hybrid_settings_reader.hpp"
 #include "number_text.hpp"
 #include "taskframe/model/robot_reader.hpp"
-#include "taskframe/task/hybrid_task.hpp"
+#include "taskframe/yaml/reader.hpp"
 
 namespace taskframe::task {
 namespace {
@@ -818,6 +822,10 @@ HybridTask readHybridTask(const Reader& r) {
   if (auto e = r.optional(root, "expect")) task.expect = readExpect(r, *e, task.phases);
   if (auto c = r.optional(root, "coupling")) task.coupling = readCouplingRequest(r, *c, task);
   return task;
+}
+
+HybridTask readHybridTask(const std::filesystem::path& file) {
+  return readHybridTask(Reader::load(file));
 }
 
 }  // namespace taskframe::task

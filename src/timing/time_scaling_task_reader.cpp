@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "taskframe/model/robot_reader.hpp"
+#include "taskframe/yaml/reader.hpp"
 
 namespace taskframe::timing {
 namespace {
@@ -254,6 +255,10 @@ TimeScalingTask readTimeScalingTask(const Reader& reader) {
     task.time_optimal = reader.boolean(*node, "time_optimal");
   }
   return task;
+}
+
+TimeScalingTask readTimeScalingTask(const std::filesystem::path& file) {
+  return readTimeScalingTask(Reader::load(file));
 }
 
 }  // namespace taskframe::timing

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "taskframe/campaign/campaign_reader.hpp"
+#include "taskframe/yaml/reader.hpp"
 
 using namespace taskframe;
 using campaign::Campaign;

@@ -10,6 +10,8 @@
 #include "taskframe/sim/hybrid_evaluation.hpp"
 #include "taskframe/sim/hybrid_run.hpp"
 #include "taskframe/task/hybrid_task.hpp"
+#include "taskframe/task/hybrid_task_reader.hpp"
+#include "taskframe/yaml/reader.hpp"
 
 namespace hybrid_test {
 

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "taskframe/model/robot_reader.hpp"
+#include "taskframe/yaml/reader.hpp"
 
 namespace {
 

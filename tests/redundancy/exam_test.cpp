@@ -10,6 +10,7 @@
 #include "taskframe/redundancy/kinematic_run.hpp"
 #include "taskframe/redundancy/kinematic_task_reader.hpp"
 #include "taskframe/redundancy/stack_analysis.hpp"
+#include "taskframe/yaml/reader.hpp"
 
 using namespace taskframe;
 using namespace taskframe::redundancy;

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "taskframe/redundancy/kinematic_task_reader.hpp"
+#include "taskframe/yaml/spec_error.hpp"
 
 using namespace taskframe;
 
@@ -19,7 +20,7 @@ const std::string kData = std::string(TASKFRAME_SOURCE_DIR) + "/tests/redundancy
 
 std::string readerError(const std::string& file) {
   try {
-    redundancy::readKinematicTask(yaml::Reader::load(kData + file));
+    redundancy::readKinematicTask(kData + file);
   } catch (const yaml::SpecError& e) {
     return std::to_string(e.mark().line) + ":" + std::to_string(e.mark().column) + ": " +
            e.message();

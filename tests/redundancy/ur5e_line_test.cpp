@@ -9,6 +9,7 @@
 
 #include "taskframe/redundancy/kinematic_task_reader.hpp"
 #include "taskframe/redundancy/stack_analysis.hpp"
+#include "taskframe/yaml/reader.hpp"
 
 using namespace taskframe;
 using namespace taskframe::redundancy;

@@ -5,7 +5,9 @@
 
 #include "support/allocation_counter.hpp"
 #include "taskframe/control/regulation_task.hpp"
+#include "taskframe/control/regulation_task_reader.hpp"
 #include "taskframe/sim/robot_body.hpp"
+#include "taskframe/yaml/reader.hpp"
 
 using taskframe::test::allocationsIn;
 

@@ -7,7 +7,9 @@
 #include <catch2/catch.hpp>
 
 #include "taskframe/control/regulation_task.hpp"
+#include "taskframe/control/regulation_task_reader.hpp"
 #include "taskframe/dynamics/dynamics.hpp"
+#include "taskframe/yaml/reader.hpp"
 
 using namespace taskframe;
 

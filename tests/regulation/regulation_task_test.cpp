@@ -9,6 +9,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "taskframe/control/regulation_task_reader.hpp"
+#include "taskframe/yaml/reader.hpp"
+
 using namespace taskframe;
 
 namespace {

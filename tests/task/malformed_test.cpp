@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "taskframe/task/hybrid_task.hpp"
+#include "taskframe/task/hybrid_task_reader.hpp"
+#include "taskframe/yaml/reader.hpp"
 
 using namespace taskframe;
 

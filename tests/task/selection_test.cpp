@@ -2,6 +2,8 @@
 #include <catch2/catch.hpp>
 
 #include "taskframe/task/hybrid_task.hpp"
+#include "taskframe/task/hybrid_task_reader.hpp"
+#include "taskframe/yaml/reader.hpp"
 
 using namespace taskframe;
 

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "taskframe/timing/time_scaling_task_reader.hpp"
+#include "taskframe/yaml/reader.hpp"
 
 using namespace taskframe;
 

@@ -10,6 +10,7 @@
 #include "taskframe/timing/path_dynamics.hpp"
 #include "taskframe/timing/time_scaling.hpp"
 #include "taskframe/timing/time_scaling_task_reader.hpp"
+#include "taskframe/yaml/reader.hpp"
 
 using namespace taskframe;
 

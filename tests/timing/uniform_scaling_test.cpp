@@ -8,6 +8,7 @@
 #include "taskframe/model/robot_reader.hpp"
 #include "taskframe/timing/time_scaling.hpp"
 #include "taskframe/timing/time_scaling_task_reader.hpp"
+#include "taskframe/yaml/reader.hpp"
 
 using namespace taskframe;
 

@@ -1,6 +1,6 @@
 #pragma once
-/// @file A `kind: regulation` task file (issue 7; keys in docs/regulation.md), read and validated
-/// into plain structs. Every mistake throws yaml::SpecError at its line and column.
+/// @file A `kind: regulation` task (issue 7; keys in docs/regulation.md) as plain validated
+/// structs; control/regulation_task_reader.hpp reads one from a file.
 
 #include <Eigen/Core>
 #include <filesystem>
@@ -10,7 +10,6 @@
 
 #include "taskframe/control/regulation.hpp"
 #include "taskframe/model/robot_model.hpp"
-#include "taskframe/yaml/reader.hpp"
 
 namespace taskframe::control {
 
@@ -32,8 +31,6 @@ struct RegulationTask {
   HoldCompensation hold = HoldCompensation::kMidpoint;
   RegulationExpectations expect;
 };
-
-RegulationTask readRegulationTask(const yaml::Reader& reader);
 
 /// Inverse kinematics for a Cartesian goal (first m tool coordinates): damped Newton from `q0`
 /// and from a grid of starts. Returns the solution with the smallest residual ‖p(q) − p_goal‖.

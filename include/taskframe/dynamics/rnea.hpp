@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 
+#include "taskframe/kinematics/forward_kinematics.hpp"
 #include "taskframe/model/robot_model.hpp"
 #include "taskframe/model/workspace.hpp"
 
@@ -15,8 +16,10 @@ const Eigen::VectorXd& rnea(const model::RobotModel& model, model::Workspace& ws
                             const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                             const Eigen::VectorXd& qdd, bool with_gravity = true);
 
-/// The forward (velocity and acceleration) pass of RNEA over ws.theta, ws.theta_dot and
-/// ws.theta_ddot, after forwardKinematics; `with_gravity` makes the base accelerate by −g.
-void forwardPass(const model::RobotModel& model, model::Workspace& ws, bool with_gravity);
+/// The forward (velocity and acceleration) pass of RNEA: kinematics::linkVelocitiesAndAccelerations
+/// under its former name, kept so that existing callers compile.
+inline void forwardPass(const model::RobotModel& model, model::Workspace& ws, bool with_gravity) {
+  kinematics::linkVelocitiesAndAccelerations(model, ws, with_gravity);
+}
 
 }  // namespace taskframe::dynamics

@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "taskframe/model/robot_model.hpp"
-#include "taskframe/yaml/reader.hpp"
+#include "taskframe/yaml/reader_fwd.hpp"
 
 namespace taskframe::model {
 

@@ -9,11 +9,8 @@
 #include <string>
 
 #include "taskframe/task/axes.hpp"
-#include "taskframe/yaml/reader.hpp"
 
 namespace taskframe::task {
-
-struct HybridTask;
 
 struct CouplingRequest {
   std::string phase;     ///< a phase in contact (default: the first one)
@@ -24,11 +21,5 @@ struct CouplingRequest {
   std::array<std::optional<double>, kAxisCount> step{};
   double max = 0.05;  ///< bound on every off-diagonal entry of the normalized matrix
 };
-
-/// Reads and checks `coupling:` against the task's phases and contact (every artificial axis of
-/// the phase has a non-zero step, no step on a natural axis, no step that makes a plane contact's
-/// normal force pull). Throws yaml::SpecError.
-CouplingRequest readCouplingRequest(const yaml::Reader& reader, const YAML::Node& node,
-                                    const HybridTask& task);
 
 }  // namespace taskframe::task

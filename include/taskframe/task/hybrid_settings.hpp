@@ -2,7 +2,7 @@
 /// @file The `scene:`, `controller:`, `sensor:` and `sim:` sections of a `kind: hybrid` task
 /// (docs/design.md, "Task files"; issue 4). Plain validated structs, read by readHybridSettings.
 ///
-/// Ownership: the spec engineer wrote this file and src/task/hybrid_settings_reader.cpp; the
+/// Ownership: the spec engineer wrote this file and src/task/hybrid_settings_reader.{hpp,cpp}; the
 /// hybrid engineer (issue 4) may add fields and keys here and in that reader. When you add a
 /// key: add the field with its default and unit here, read and validate it in the reader (add it
 /// to the section's expectKeys list), add it to schema/hybrid.schema.json and to
@@ -12,8 +12,6 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-
-#include "taskframe/yaml/reader.hpp"
 
 namespace taskframe::task {
 
@@ -98,9 +96,5 @@ struct HybridSettings {
 
 /// The top-level keys of a hybrid task that readHybridSettings reads.
 inline constexpr const char* kHybridSettingsSections[] = {"scene", "controller", "sensor", "sim"};
-
-/// Reads the optional sections `scene`, `controller`, `sensor`, `sim` of `root` (a task map);
-/// absent sections and keys keep the defaults above. Throws yaml::SpecError.
-HybridSettings readHybridSettings(const yaml::Reader& reader, const YAML::Node& root);
 
 }  // namespace taskframe::task

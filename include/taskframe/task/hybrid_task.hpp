@@ -2,7 +2,8 @@
 /// @file A validated `kind: hybrid` task (docs/design.md, "Task files"; issue 3): task frame,
 /// natural and artificial constraints per axis, the derived selection matrices, the path, phases
 /// with completion conditions, expectations, and the scene/controller/sensor/sim settings. Plain
-/// structs: everything here has been checked by readHybridTask, nothing downstream sees YAML.
+/// structs: everything here has been checked by readHybridTask (task/hybrid_task_reader.hpp);
+/// nothing downstream sees YAML.
 ///
 /// Frames: W world (= robot base), T task frame. Axis order [x y z rx ry rz] of T; twists
 /// [v; ω] are the payload's absolute twist at o_T, wrenches [f; m] what the payload applies to
@@ -23,7 +24,6 @@
 #include "taskframe/task/hybrid_settings.hpp"
 #include "taskframe/task/path.hpp"
 #include "taskframe/task/reference.hpp"
-#include "taskframe/yaml/reader.hpp"
 
 namespace taskframe::task {
 
@@ -170,10 +170,5 @@ Selection selectionOf(const std::array<ArtificialConstraint, kAxisCount>& artifi
 /// wrench in the task frame. Recursive over kAny/kAll; allocation-free, never throws.
 bool conditionHolds(const Condition& condition, double phase_time, bool path_end,
                     const Vector6d& twist_task, const Vector6d& wrench_task);
-
-/// Reads and validates a `kind: hybrid` task (the root of `reader`). Every mistake throws
-/// yaml::SpecError at the offending node. The robot is read with model::readRobot from the
-/// `robot:` path, relative to the task file.
-HybridTask readHybridTask(const yaml::Reader& reader);
 
 }  // namespace taskframe::task
