@@ -1,4 +1,5 @@
-// `taskframe dynamics ROBOT --q Q [--qd QD] [--json]`: M(q), c(q, q̇), g(q).
+// `taskframe dynamics ROBOT --q Q [--qd QD] [--json]`: M(q), c(q, q̇), g(q) (and, in JSON, the
+// tool Jacobian J and pose T_base_tool).
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -7,6 +8,8 @@
 #include "commands.hpp"
 #include "taskframe/dynamics/crba.hpp"
 #include "taskframe/dynamics/dynamics.hpp"
+#include "taskframe/kinematics/forward_kinematics.hpp"
+#include "taskframe/kinematics/jacobian.hpp"
 #include "taskframe/model/robot_reader.hpp"
 
 namespace taskframe::app {
@@ -60,6 +63,10 @@ int dynamicsCommand(const std::filesystem::path& robot_file, const std::string& 
     out["M"] = Json::rows(M);
     out["c"] = c;
     out["g"] = g;
+    // The tool's Jacobian and pose too (issue 18: the oracle of the Python module's results).
+    out["J"] = Json::rows(kinematics::toolJacobian(robot, ws, q));
+    kinematics::forwardKinematics(robot, ws, q);
+    out["T_base_tool"] = Json::rows(kinematics::toolPose(robot, ws).matrix());
     std::cout << out.dump() << "\n";
     return kExitOk;
   }

@@ -5,10 +5,12 @@
 #include "commands.hpp"
 #include "report.hpp"
 #include "sweep.hpp"
+#include "taskframe/version.hpp"
 
 int main(int argc, char** argv) {
   using namespace taskframe::app;
   CLI::App app{"taskframe: hybrid force/motion tasks in the task frame formalism"};
+  app.set_version_flag("--version", std::string("taskframe ") + taskframe::kVersion);
   app.require_subcommand(1);
 
   std::string file;

@@ -6,7 +6,7 @@ file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(source ${bench_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE taskframe_sim benchmark::benchmark ${orocos_kdl_LIBRARIES})
+  target_link_libraries(${name} PRIVATE taskframe_sim yaml-cpp benchmark::benchmark ${orocos_kdl_LIBRARIES})
   target_include_directories(${name} PRIVATE ${orocos_kdl_INCLUDE_DIRS})
   target_compile_definitions(${name} PRIVATE TASKFRAME_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              TASKFRAME_BINARY="$<TARGET_FILE:taskframe>")

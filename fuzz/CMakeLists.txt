@@ -10,6 +10,6 @@ foreach(target ${fuzz_targets})
   add_executable(fuzz_${name} fuzz_target.cpp fuzz_entry.cpp)
   target_compile_definitions(fuzz_${name} PRIVATE TASKFRAME_FUZZ_TARGET="${target}"
                                                   TASKFRAME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  target_link_libraries(fuzz_${name} PRIVATE taskframe_core)
+  target_link_libraries(fuzz_${name} PRIVATE taskframe_core yaml-cpp)  # the entry reads YAML
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
 endforeach()

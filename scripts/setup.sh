@@ -11,6 +11,7 @@ packages=(cmake g++ make pkg-config libeigen3-dev libbullet-dev libbullet-extras
   catch2 libcli11-dev libbenchmark-dev liborocos-kdl-dev libboost-math-dev python3 python3-jsonschema
   python3-yaml  # the envelope spot check and the campaign tests read YAML
   libginac-dev  # GiNaC (with CLN): the closed forms of `taskframe dynamics --symbolic`
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib  # the Python package
   chromium  # chromium: the run report's browser test
   slurm-wlm munge)  # the campaign tests' one-node Slurm cluster (tests/campaign/slurm_cluster.sh)
 # The run report page is bundled with Node.js and npm; Debian's only when there is no node.

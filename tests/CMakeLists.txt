@@ -19,7 +19,7 @@ foreach(dir ${test_dirs})
     if(sources)
       add_executable(test_${name} ${sources} $<TARGET_OBJECTS:taskframe_test_main>
                                      $<TARGET_OBJECTS:taskframe_test_support>)
-      target_link_libraries(test_${name} PRIVATE taskframe_sim Catch2::Catch2 ${orocos_kdl_LIBRARIES})
+      target_link_libraries(test_${name} PRIVATE taskframe_sim yaml-cpp Catch2::Catch2 ${orocos_kdl_LIBRARIES})
       target_include_directories(test_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${orocos_kdl_INCLUDE_DIRS})
       target_compile_definitions(test_${name} PRIVATE
         TASKFRAME_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -66,3 +66,23 @@ add_test(NAME "campaign: slurm sweep"
           ${PROJECT_SOURCE_DIR})
 set_tests_properties("campaign: slurm sweep" PROPERTIES
   LABELS slurm TIMEOUT 300 RESOURCE_LOCK slurm SKIP_REGULAR_EXPRESSION "^skipped: ")
+
+# The Python package (tests/python/, pytest): in the build that has it (not the sanitizer build,
+# see the top-level CMakeLists.txt).
+if(TARGET taskframe_python)
+  add_test(NAME "python: pytest"
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties("python: pytest" PROPERTIES TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
+endif()
+
+# The out-of-tree consumers in examples/, built against a staged `cmake --install` of this build
+# and run (tests/examples.cmake). Not in the sanitizer build: its libraries need the sanitizer
+# runtime, which a consumer's plain link does not bring.
+if(NOT TASKFRAME_SANITIZE)
+  add_test(NAME "examples: installed package"
+    COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
+            -DSTAGE=${PROJECT_BINARY_DIR}/examples-test -DPYTHON=${Python3_EXECUTABLE}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/examples.cmake)
+  set_tests_properties("examples: installed package" PROPERTIES TIMEOUT 600)
+endif()

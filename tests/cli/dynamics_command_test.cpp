@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -74,6 +75,33 @@ TEST_CASE("dynamics --json prints M, c, g that parse and match the library", "[c
   }
   // Exercise 4's g1 at q = (π/4, 0): 34.6836 N·m (0.7854 ≈ π/4 moves it by < 1e-4).
   CHECK(json["g"][0].as<double>() == Approx(34.6836).margin(1e-3));
+}
+
+TEST_CASE("dynamics --json prints the tool Jacobian and pose, the 2R arm's closed forms", "[cli]") {
+  const Result r = runTaskframe("dynamics '" + kRobots + "planar-2r.yaml' --q 0.5,0.25 --json");
+  REQUIRE(r.exit_code == 0);
+  const YAML::Node json = YAML::Load(r.out);
+  REQUIRE(json["J"].size() == 6);
+  REQUIRE(json["T_base_tool"].size() == 4);
+  // Planar 2R with l1 = l2 = 0.5 m in the x-y plane (Siciliano et al., Robotics, eq. 3.37): tip
+  // p = (l c1 + l c12, l s1 + l s12), J = [[-l s1 - l s12, -l s12], [l c1 + l c12, l c12]],
+  // ω_z = q̇1 + q̇2, tool x axis along the second link.
+  const double l = 0.5, q1 = 0.5, q12 = 0.75;
+  const double J[6][2] = {{-l * std::sin(q1) - l * std::sin(q12), -l * std::sin(q12)},
+                          {l * std::cos(q1) + l * std::cos(q12), l * std::cos(q12)},
+                          {0, 0},
+                          {0, 0},
+                          {0, 0},
+                          {1, 1}};
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 2; ++j)
+      CHECK(json["J"][i][j].as<double>() == Approx(J[i][j]).margin(1e-15));
+  const YAML::Node T = json["T_base_tool"];
+  CHECK(T[0][3].as<double>() == Approx(l * std::cos(q1) + l * std::cos(q12)).margin(1e-15));
+  CHECK(T[1][3].as<double>() == Approx(l * std::sin(q1) + l * std::sin(q12)).margin(1e-15));
+  CHECK(T[0][0].as<double>() == Approx(std::cos(q12)).margin(1e-15));
+  CHECK(T[1][0].as<double>() == Approx(std::sin(q12)).margin(1e-15));
+  CHECK(T[3][3].as<double>() == 1.0);
 }
 
 TEST_CASE("dynamics prints a readable report by default", "[cli]") {
