@@ -27,7 +27,7 @@ fi
 bash scripts/setup.sh --packages-only  # the library's own packages
 
 build=${FUZZ_BUILD_DIR:-build-fuzz}
-CXX=clang++-14 cmake -S . -B "$build" -DTASKFRAME_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+CXX=clang++-14 cmake -S . -B "$build" -DTASKFRAME_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUILD_SHARED_LIBS=OFF \
   -DTASKFRAME_WERROR=ON >/dev/null
 cmake --build "$build" --parallel "$(nproc)"
 
