@@ -11,39 +11,15 @@
 #include <fstream>
 #include <sstream>
 
+#include "support/taskframe_cli.hpp"
 #include "taskframe/dynamics/crba.hpp"
 #include "taskframe/dynamics/dynamics.hpp"
 #include "taskframe/model/robot_reader.hpp"
 
 namespace {
 
-struct Result {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-/// Runs the taskframe binary with `arguments` (already shell-quoted).
-Result runTaskframe(const std::string& arguments) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("taskframe-dynamics-cli-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const std::string command = std::string("'") + TASKFRAME_BINARY + "' " + arguments + " > '" +
-                              (dir / "out").string() + "' 2> '" + (dir / "err").string() + "'";
-  const int status = std::system(command.c_str());
-  Result r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(dir / "out");
-  r.err = slurp(dir / "err");
-  std::filesystem::remove_all(dir);
-  return r;
-}
+using Result = taskframe::testing::CliResult;
+using taskframe::testing::runTaskframe;
 
 const std::string kRobots = std::string(TASKFRAME_SOURCE_DIR) + "/tasks/robots/";
 
