@@ -212,7 +212,7 @@ TEST_CASE("Interrupted with Ctrl-C, a sweep stops cleanly and a second one resum
   CHECK(WEXITSTATUS(status) == 130);
   std::size_t records = 0;
   for (int n = 1; n <= 6; ++n) {
-    char name[8];
+    char name[16];
     std::snprintf(name, sizeof name, "%04d", n);
     records += fs::exists(out / "samples" / name / "record.json");
   }
