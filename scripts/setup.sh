@@ -3,7 +3,7 @@
 # (`--packages-only`: installs, does not build).
 # Environment: BUILD_DIR (default build), BUILD_TYPE (default Release), TASKFRAME_WERROR (ON/OFF),
 # TASKFRAME_SANITIZE (ON/OFF: AddressSanitizer + UndefinedBehaviorSanitizer), TASKFRAME_BENCH
-# (ON/OFF: the benchmarks in bench/).
+# (ON/OFF: the benchmarks in bench/), TASKFRAME_SHARED (ON/OFF: shared libraries, default ON).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -44,5 +44,5 @@ fi
 build_dir=${BUILD_DIR:-build}
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}" \
   -DTASKFRAME_WERROR="${TASKFRAME_WERROR:-OFF}" -DTASKFRAME_SANITIZE="${TASKFRAME_SANITIZE:-OFF}" \
-  -DTASKFRAME_BENCH="${TASKFRAME_BENCH:-ON}" >/dev/null
+  -DTASKFRAME_BENCH="${TASKFRAME_BENCH:-ON}" -DBUILD_SHARED_LIBS="${TASKFRAME_SHARED:-ON}" >/dev/null
 cmake --build "$build_dir" --parallel "$(nproc)"
