@@ -132,9 +132,13 @@ ContactWrench CylinderScene::contact(const Eigen::Vector3d& p_world_base) const 
       const btManifoldPoint& pt = m->getContactPoint(j);
       const double fn = pt.getAppliedImpulse() / dt;
       if (fn <= 0) continue;
-      // The impulse acts on body A along the normal on B; on the payload with that sign.
+      // The solver applies the normal impulse and the friction impulses (along the point's
+      // lateral directions) to body A with these signs and to body B with the opposite ones.
       const Eigen::Vector3d n = toEigen(pt.m_normalWorldOnB);
-      const Eigen::Vector3d f_on_payload = (payload_is_a ? 1.0 : -1.0) * fn * n;
+      const Eigen::Vector3d f_on_a =
+          fn * n + (pt.m_appliedImpulseLateral1 / dt) * toEigen(pt.m_lateralFrictionDir1) +
+          (pt.m_appliedImpulseLateral2 / dt) * toEigen(pt.m_lateralFrictionDir2);
+      const Eigen::Vector3d f_on_payload = (payload_is_a ? 1.0 : -1.0) * f_on_a;
       const Eigen::Vector3d p =
           toEigen(payload_is_a ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB());
       c.force_world -= f_on_payload;

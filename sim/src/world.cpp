@@ -34,6 +34,12 @@ void World::build() {
                                                       solver_.get(), configuration_.get());
   world_->setGravity(btVector3(gravity_world_.x(), gravity_world_.y(), gravity_world_.z()));
   world_->getSolverInfo().m_numIterations = options_.solver_iterations;
+  // Coulomb friction along the slip direction: btMultiBodyDynamicsWorld turns on a second
+  // friction row per contact point, orthogonal to the slip and clamped on its own to μ f_n, so a
+  // sliding contact also sticks sideways and the friction force reaches √2 μ f_n (a box, not
+  // Coulomb's cone). One row along the pre-step slip velocity is Coulomb's law for a sliding
+  // contact (docs/bullet-notes.md, "Friction").
+  world_->getSolverInfo().m_solverMode &= ~SOLVER_USE_2_FRICTION_DIRECTIONS;
 }
 
 World::~World() {

@@ -343,12 +343,24 @@ PathPoint closestIn(const std::vector<PathSegment>& segments, const Eigen::Vecto
 }  // namespace
 
 PathPoint Path::closestPoint(const Eigen::Vector2d& p) const {
-  return closestIn(segments_, p, -std::numeric_limits<double>::infinity(),
-                   std::numeric_limits<double>::infinity());
+  PathPoint point = closestIn(segments_, p, -std::numeric_limits<double>::infinity(),
+                              std::numeric_limits<double>::infinity());
+  // On a closed path s = L is the point s = 0: a global query answers in [0, L), so a run that
+  // starts at the path's start has the whole loop ahead of it, not behind.
+  if (closed_ && point.s >= length_ - 1e-9 * std::max(1.0, length_)) point.s = 0;
+  return point;
 }
 
 PathPoint Path::closestPoint(const Eigen::Vector2d& p, double s_hint, double window) const {
-  return closestIn(segments_, p, s_hint - window, s_hint + window);
+  PathPoint point = closestIn(segments_, p, s_hint - window, s_hint + window);
+  // On a closed path s and s ± L are one point: keep the one nearest the hint (a point just
+  // behind the start is at s = 0, not at s = L), within [0, L].
+  if (closed_) {
+    if (point.s - s_hint > 0.5 * length_) point.s -= length_;
+    if (s_hint - point.s > 0.5 * length_) point.s += length_;
+    point.s = std::clamp(point.s, 0.0, length_);
+  }
+  return point;
 }
 
 // --- speed profile -------------------------------------------------------------------------------
