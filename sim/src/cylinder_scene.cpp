@@ -1,5 +1,6 @@
 #include "taskframe/sim/cylinder_scene.hpp"
 
+#include <BulletDynamics/ConstraintSolver/btHingeConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyFixedConstraint.h>
@@ -31,33 +32,109 @@ btTransform toBt(const Eigen::Isometry3d& T) {
   return btTransform(toBt(Eigen::Matrix3d(T.linear())), toBt(Eigen::Vector3d(T.translation())));
 }
 
+/// A box of half extents `half` at `T` (in the compound's frame), with a 0.1 mm collision margin
+/// (Bullet's default 4 cm would round the thin wall boxes away; btBoxShape keeps its outer size).
+void addBox(World& world, btCompoundShape& compound, const Eigen::Vector3d& half,
+            const Eigen::Isometry3d& T) {
+  auto* box = world.keep(std::make_unique<btBoxShape>(toBt(half)));
+  box->setMargin(1e-4);
+  compound.addChildShape(toBt(T), box);
+}
+
+/// A ring of `count` spheres of radius `r_sphere` touching the cylinder of radius `radius` from
+/// inside, at height z of the payload frame.
+void addSphereRing(World& world, btCompoundShape& compound, int count, double radius,
+                   double r_sphere, double z) {
+  auto* sphere = world.keep(std::make_unique<btSphereShape>(r_sphere));
+  const double rho = radius - r_sphere;
+  for (int k = 0; k < count; ++k) {
+    const double a = 2.0 * kPi * k / count;
+    btTransform child;
+    child.setIdentity();
+    child.setOrigin(btVector3(rho * std::cos(a), rho * std::sin(a), z));
+    compound.addChildShape(child, sphere);
+  }
+}
+
+/// The block with a hole, in the hole frame (mouth centre, z out of the hole): per sector a wall
+/// box below the chamfer, a chamfer box at 45° and a top-plate box around it; a floor box.
+btCompoundShape* holeShape(World& world, const CylinderSceneOptions::Hole& h) {
+  auto* compound = world.keep(std::make_unique<btCompoundShape>());
+  constexpr double t = 0.01;      // m, wall, chamfer and floor thickness
+  constexpr double plate = 0.03;  // m, width of the top plate around the chamfer
+  const int n = h.segments;
+  const double half_angle = kPi / n;
+  // A box spanning the sector at outer radius r_out: half width r_out tan(π/n).
+  auto sector = [&](double r_out) { return r_out * std::tan(half_angle) * 1.02; };
+  const double wall_height = h.depth - h.chamfer;
+  for (int k = 0; k < n; ++k) {
+    const Eigen::AngleAxisd about_axis(2.0 * kPi * k / n, Eigen::Vector3d::UnitZ());
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = about_axis.toRotationMatrix();
+    T.translation() =
+        about_axis * Eigen::Vector3d(h.radius + 0.5 * t, 0, -h.chamfer - 0.5 * wall_height);
+    addBox(world, *compound, {0.5 * t, sector(h.radius + t), 0.5 * wall_height}, T);
+    if (h.chamfer > 0) {
+      // The cone r = radius + chamfer + z (z in [−chamfer, 0]); the box's inner face lies on it,
+      // its thickness along the outward normal (1, −1)/√2 of the (r, z) plane.
+      const double s2 = std::sqrt(0.5);
+      Eigen::Isometry3d C = Eigen::Isometry3d::Identity();
+      C.linear() =
+          (about_axis * Eigen::AngleAxisd(0.25 * kPi, Eigen::Vector3d::UnitY())).toRotationMatrix();
+      C.translation() = about_axis * Eigen::Vector3d(h.radius + 0.5 * h.chamfer + 0.5 * t * s2, 0,
+                                                     -0.5 * h.chamfer - 0.5 * t * s2);
+      addBox(world, *compound, {0.5 * t, sector(h.radius + h.chamfer + t), h.chamfer * s2}, C);
+    }
+    Eigen::Isometry3d P = Eigen::Isometry3d::Identity();
+    P.linear() = about_axis.toRotationMatrix();
+    P.translation() = about_axis * Eigen::Vector3d(h.radius + h.chamfer + 0.5 * plate, 0, -0.5 * t);
+    addBox(world, *compound, {0.5 * plate, sector(h.radius + h.chamfer + plate), 0.5 * t}, P);
+  }
+  Eigen::Isometry3d F = Eigen::Isometry3d::Identity();
+  F.translation() = Eigen::Vector3d(0, 0, -h.depth - 0.5 * t);
+  addBox(world, *compound, {h.radius + t, h.radius + t, 0.5 * t}, F);
+  return compound;
+}
+
 }  // namespace
 
 CylinderScene::CylinderScene(World& world, RobotBody& robot, const CylinderSceneOptions& options)
     : world_(world), robot_(robot), options_(options), plane_height_(options.plane_height) {
   if (options.ring_spheres < 3) throw std::invalid_argument("the sphere ring needs >= 3 spheres");
-  // The plane: a static body whose top face is at plane_height, normal +z.
-  auto* plane_shape = world.keep(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0.0));
-  btRigidBody::btRigidBodyConstructionInfo plane_info(0.0, nullptr, plane_shape);
-  plane_info.m_startWorldTransform.setIdentity();
-  plane_info.m_startWorldTransform.setOrigin(btVector3(0, 0, plane_height_));
-  plane_info.m_friction = options.plane_friction;
-  plane_info.m_rollingFriction = 0;
-  plane_info.m_spinningFriction = 0;
-  plane_ = world.keep(std::make_unique<btRigidBody>(plane_info));
-  world.addRigidBody(plane_, kGroupEnvironment, kGroupPayload | kGroupRobot | kGroupTool);
+  if (options.plane) {
+    // The plane: a static body whose top face is at plane_height, normal +z.
+    auto* plane_shape = world.keep(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0.0));
+    btRigidBody::btRigidBodyConstructionInfo plane_info(0.0, nullptr, plane_shape);
+    plane_info.m_startWorldTransform.setIdentity();
+    plane_info.m_startWorldTransform.setOrigin(btVector3(0, 0, plane_height_));
+    plane_info.m_friction = options.plane_friction;
+    plane_info.m_rollingFriction = 0;
+    plane_info.m_spinningFriction = 0;
+    plane_ = world.keep(std::make_unique<btRigidBody>(plane_info));
+    world.addRigidBody(plane_, kGroupEnvironment, kGroupPayload | kGroupRobot | kGroupTool);
+  }
+  if (options.hole) {
+    // The block: static, frictionless (the peg-in-hole model's natural constraints).
+    btRigidBody::btRigidBodyConstructionInfo hole_info(0.0, nullptr,
+                                                       holeShape(world, *options.hole));
+    hole_info.m_startWorldTransform = toBt(options.hole->T_world_hole);
+    hole_info.m_friction = 0;
+    hole_info.m_rollingFriction = 0;
+    hole_info.m_spinningFriction = 0;
+    hole_ = world.keep(std::make_unique<btRigidBody>(hole_info));
+    world.addRigidBody(hole_, kGroupEnvironment, kGroupPayload | kGroupRobot | kGroupTool);
+  }
 
-  // The payload: collision shape = ring of spheres on the base rim, inertia = solid cylinder.
+  // The payload: collision shape = ring of spheres on the base rim (and, for a peg, rings up its
+  // side every centimetre), inertia = solid cylinder.
   auto* compound = world.keep(std::make_unique<btCompoundShape>());
-  auto* sphere = world.keep(std::make_unique<btSphereShape>(options.sphere_radius));
-  const double rho = options.radius - options.sphere_radius;
-  const double z = -0.5 * options.height + options.sphere_radius;
-  for (int k = 0; k < options.ring_spheres; ++k) {
-    const double a = 2.0 * kPi * k / options.ring_spheres;
-    btTransform child;
-    child.setIdentity();
-    child.setOrigin(btVector3(rho * std::cos(a), rho * std::sin(a), z));
-    compound->addChildShape(child, sphere);
+  const double z_base = -0.5 * options.height + options.sphere_radius;
+  addSphereRing(world, *compound, options.ring_spheres, options.radius, options.sphere_radius,
+                z_base);
+  if (options.hole) {
+    constexpr int kSideSpheres = 16;  // the ring's polygon is within 2 % of the radius
+    for (double z = z_base + 0.01; z < 0.5 * options.height - options.sphere_radius; z += 0.01)
+      addSphereRing(world, *compound, kSideSpheres, options.radius, options.sphere_radius, z);
   }
   const model::PayloadInertial inertial =
       model::solidCylinder(options.mass, options.radius, options.height);
@@ -86,12 +163,29 @@ CylinderScene::CylinderScene(World& world, RobotBody& robot, const CylinderScene
       btMatrix3x3::getIdentity());
   weld_->setMaxAppliedImpulse(1e9);
   world.dynamicsWorld().addMultiBodyConstraint(weld_.get());
+
+  if (options.crank) {
+    // The crank: the handle (payload) turns about the axle, a revolute pair with the world; the
+    // hinge's motor at zero target speed with a bounded impulse is the axle's Coulomb friction.
+    const btTransform T_com_world = payload_->getCenterOfMassTransform().inverse();
+    hinge_ =
+        std::make_unique<btHingeConstraint>(*payload_, T_com_world * toBt(options.crank->center),
+                                            T_com_world.getBasis() * toBt(options.crank->axis));
+    if (options.crank->friction_torque > 0)
+      hinge_->enableAngularMotor(true, 0.0, options.crank->friction_torque * world.dt());
+    hinge_feedback_ = std::make_unique<btJointFeedback>();
+    hinge_->setJointFeedback(hinge_feedback_.get());
+    hinge_->enableFeedback(true);
+    world.dynamicsWorld().addConstraint(hinge_.get(), true);
+  }
 }
 
 CylinderScene::~CylinderScene() {
+  if (hinge_) world_.dynamicsWorld().removeConstraint(hinge_.get());
   world_.dynamicsWorld().removeMultiBodyConstraint(weld_.get());
   world_.dynamicsWorld().removeRigidBody(payload_);
-  world_.dynamicsWorld().removeRigidBody(plane_);
+  if (plane_) world_.dynamicsWorld().removeRigidBody(plane_);
+  if (hole_) world_.dynamicsWorld().removeRigidBody(hole_);
 }
 
 void CylinderScene::placePayloadAtWeld() {
@@ -118,7 +212,8 @@ Eigen::Matrix<double, 6, 1> CylinderScene::weldWrenchTool() const {
   return out;
 }
 
-ContactWrench CylinderScene::contact(const Eigen::Vector3d& p_world_base) const {
+ContactWrench CylinderScene::contact(const Eigen::Vector3d& p_world_o) const {
+  if (hinge_) return hingeReaction(p_world_o);
   ContactWrench c;
   const double dt = world_.dt();
   btDispatcher* dispatcher =
@@ -142,7 +237,7 @@ ContactWrench CylinderScene::contact(const Eigen::Vector3d& p_world_base) const 
       const Eigen::Vector3d p =
           toEigen(payload_is_a ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB());
       c.force_world -= f_on_payload;
-      c.moment_world -= (p - p_world_base).cross(f_on_payload);
+      c.moment_world -= (p - p_world_o).cross(f_on_payload);
       c.normal_force += fn;
       weighted_x += fn * p.x();
       weighted_y += fn * p.y();
@@ -152,6 +247,8 @@ ContactWrench CylinderScene::contact(const Eigen::Vector3d& p_world_base) const 
   }
   if (c.points > 0 && c.normal_force > 0) {
     c.cop_world = Eigen::Vector3d(weighted_x, weighted_y, weighted_z) / c.normal_force;
+    if (!plane_) return c;
+    const Eigen::Vector3d p_world_base = baseCenter();
     // Margin inside the regular polygon of the sphere ring (inradius ρ cos(π/N)), measured in
     // the base face's axes.
     const Eigen::Matrix3d R = payloadPose().linear();
@@ -166,6 +263,20 @@ ContactWrench CylinderScene::contact(const Eigen::Vector3d& p_world_base) const 
     }
     c.cop_margin = margin;
   }
+  return c;
+}
+
+ContactWrench CylinderScene::hingeReaction(const Eigen::Vector3d& p_world_o) const {
+  // The feedback is the force on the payload and the torque about its COM; the payload applies
+  // their opposite to the crank, moved to o: m_o = −(τ_c + (c − o) × f).
+  ContactWrench c;
+  const Eigen::Vector3d f_on_payload = toEigen(hinge_feedback_->m_appliedForceBodyA);
+  const Eigen::Vector3d m_on_payload_com = toEigen(hinge_feedback_->m_appliedTorqueBodyA);
+  const Eigen::Vector3d p_com = toEigen(payload_->getCenterOfMassPosition());
+  c.force_world = -f_on_payload;
+  c.moment_world = -(m_on_payload_com + (p_com - p_world_o).cross(f_on_payload));
+  c.points = 1;
+  c.cop_world = options_.crank->center;
   return c;
 }
 

@@ -37,6 +37,88 @@ double cpuMicroseconds() {
   return ts.tv_sec * 1e6 + ts.tv_nsec * 1e-3;
 }
 
+/// A rotation whose z is `z` and whose x is `x` made perpendicular to it (world, unit).
+Eigen::Matrix3d frameFromZX(const Eigen::Vector3d& z, const Eigen::Vector3d& x) {
+  Eigen::Matrix3d R;
+  R.col(2) = z.normalized();
+  R.col(0) = (x - x.dot(R.col(2)) * R.col(2)).normalized();
+  R.col(1) = R.col(2).cross(R.col(0));
+  return R;
+}
+
+/// Where the payload's base frame (base centre, payload axes) starts, world. Plane: `clearance`
+/// above the path start (or the origin), x along the path's initial tangent. Hole: `clearance`
+/// above the mouth, `misalignment` off the axis along the task's x and y. Crank: the handle's
+/// base on the crank arm, `radius` from the axle along the task's x.
+Eigen::Isometry3d startPose(const task::HybridTask& task, double clearance) {
+  const task::SceneSettings& scene = task.settings.scene;
+  const Eigen::Vector3d x_task = task.task_frame.R_world_task.col(0);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  if (scene.hole) {
+    const task::SceneSettings::Hole& h = *scene.hole;
+    T.linear() = frameFromZX(h.axis, x_task);
+    T.translation() =
+        h.center + T.linear() * Eigen::Vector3d(h.misalignment.x(), h.misalignment.y(), clearance);
+  } else if (scene.crank) {
+    const task::SceneSettings::Crank& c = *scene.crank;
+    T.linear() = frameFromZX(c.axis, x_task);
+    T.translation() = c.center + c.radius * T.linear().col(0);
+  } else {
+    Eigen::Vector2d xy = Eigen::Vector2d::Zero(), tangent = Eigen::Vector2d::UnitX();
+    if (task.path) {
+      const task::PathPoint p0 = task.path->at(0.0);
+      xy = p0.position;
+      tangent = p0.tangent;
+    }
+    T.linear() =
+        frameFromZX(Eigen::Vector3d::UnitZ(), Eigen::Vector3d(tangent.x(), tangent.y(), 0));
+    T.translation() << xy.x(), xy.y(), scene.plane.height + clearance;
+  }
+  return T;
+}
+
+/// The scene's environment from the task: a hole, a crank, or (neither) the plane.
+void addEnvironment(const task::HybridTask& task, CylinderSceneOptions& options) {
+  const task::SceneSettings& scene = task.settings.scene;
+  options.plane = !scene.hole && !scene.crank;
+  if (scene.hole) {
+    CylinderSceneOptions::Hole h;
+    h.T_world_hole.linear() = frameFromZX(scene.hole->axis, task.task_frame.R_world_task.col(0));
+    h.T_world_hole.translation() = scene.hole->center;
+    h.radius = scene.hole->radius;
+    h.depth = scene.hole->depth;
+    h.chamfer = scene.hole->chamfer;
+    options.hole = h;
+  }
+  if (scene.crank) {
+    options.crank = CylinderSceneOptions::Crank{scene.crank->center, scene.crank->axis,
+                                                scene.crank->friction_torque};
+  }
+}
+
+/// Draws the hole (a dark cylinder of the hole's radius and depth, below its mouth) or the crank
+/// arm (a segment from the handle's base to the axle, in the payload frame). Returns the body's
+/// index, or −1.
+int addEnvironmentReplay(ReplayRecorder& replay, const CylinderSceneOptions& options,
+                         const Eigen::Isometry3d& T_world_payload_start,
+                         const Eigen::Vector3d& p_payload_base) {
+  if (options.hole) {
+    ReplayBody hole;
+    hole.name = "hole";
+    hole.shape = ReplayShape::kCylinder;
+    hole.size =
+        Eigen::Vector3d(options.hole->radius + options.hole->chamfer, options.hole->depth, 0);
+    hole.T_body_shape.translation() = Eigen::Vector3d(0, 0, -0.5 * options.hole->depth);
+    hole.color = "#333333";
+    return replay.addBody(hole);
+  }
+  if (options.crank) {
+    const Eigen::Vector3d p_payload_axle = T_world_payload_start.inverse() * options.crank->center;
+    return replay.addSegment("crank arm", 0.008, p_payload_base, p_payload_axle, "#8a5a2b");
+  }
+  return -1;
+}
+
 }  // namespace
 
 int HybridLog::add(const std::string& name) {
@@ -86,29 +168,16 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   const double dt = settings.sim.dt;
   const double plane_z = settings.scene.plane.height;
 
-  const control::GrippedPayload payload = control::grippedPayload(payload_spec);
+  control::GrippedPayload payload = control::grippedPayload(payload_spec);
 
-  // Start pose: the base centre `start_clearance` above the path's start, base face down, payload
-  // x along the path's initial tangent (task frame at s = 0).
+  // Start pose of the payload's base frame (base centre, payload axes), from the scene.
   const model::RobotModel arm_world = model::placedAt(task.robot, options.T_world_base);
   control::LastBodyFrame base_frame;
   const Eigen::Isometry3d T_joint_payload = arm_world.T_last_tool * payload.T_tool_payload;
-  base_frame.p_joint = T_joint_payload * payload.p_payload_base;
+  const Eigen::Vector3d p_payload_base(0, 0, -0.5 * payload_spec.height);
+  base_frame.p_joint = T_joint_payload * p_payload_base;
   base_frame.R_joint = T_joint_payload.linear();
-  Eigen::Vector2d start_xy = Eigen::Vector2d::Zero();
-  Eigen::Vector2d start_tangent = Eigen::Vector2d::UnitX();
-  if (task.path) {
-    const task::PathPoint p0 = task.path->at(0.0);
-    start_xy = p0.position;
-    start_tangent = p0.tangent;
-  }
-  Eigen::Matrix3d R_start;
-  R_start.col(0) << start_tangent.x(), start_tangent.y(), 0;
-  R_start.col(2) = Eigen::Vector3d::UnitZ();
-  R_start.col(1) = R_start.col(2).cross(R_start.col(0));
-  Eigen::Isometry3d T_start = Eigen::Isometry3d::Identity();
-  T_start.linear() = R_start;
-  T_start.translation() << start_xy.x(), start_xy.y(), plane_z + options.start_clearance;
+  const Eigen::Isometry3d T_start = startPose(task, options.start_clearance);
   Eigen::VectorXd seed = options.q_seed;
   if (seed.size() != task.robot.dof()) {
     seed = Eigen::VectorXd::Zero(task.robot.dof());
@@ -118,8 +187,10 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   }
   const control::IkSolution start = control::solveFramePose(arm_world, base_frame, T_start, seed);
   if (!start.converged) {
+    const Eigen::Vector3d p = T_start.translation();
     std::ostringstream m;
-    m << "the start pose above the path start (" << start_xy.x() << ", " << start_xy.y()
+    m << "the start pose (the payload's base centre at (" << p.x() << ", " << p.y() << ", " << p.z()
+      << ") m, " << (task.path ? "above the path start" : "as the scene places it")
       << ") is out of reach (" << start.position_error * 1000 << " mm away)";
     result.unreachable = m.str();
     result.failure = m.str();
@@ -128,7 +199,7 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   result.q_start = start.q;
   if (task.path) {
     if (const auto bad = control::firstUnreachable(arm_world, base_frame, *task.path, plane_z,
-                                                   R_start, start.q)) {
+                                                   T_start.linear(), start.q)) {
       std::ostringstream m;
       m << "path point s = " << bad->s << " m at (" << bad->point.x() << ", " << bad->point.y()
         << ") is unreachable: " << bad->reason;
@@ -137,6 +208,10 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
       return result;
     }
   }
+  // The task origin, a point fixed on the payload (for a world point: the one there at the start).
+  const Eigen::Isometry3d T_world_payload_start = T_start * Eigen::Translation3d(-p_payload_base);
+  payload.p_payload_origin =
+      control::taskOriginInPayload(task.task_frame, payload_spec, T_world_payload_start);
 
   // The plant.
   WorldOptions world_options;
@@ -155,6 +230,7 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   scene_options.T_tool_payload = payload_spec.T_tool_payload;
   scene_options.ring_spheres = task.settings.scene.base_ring.spheres;
   scene_options.sphere_radius = task.settings.scene.base_ring.sphere_radius;
+  addEnvironment(task, scene_options);
   CylinderScene scene(world, robot, scene_options);
   WristSensor sensor(settings.sensor, dt);
 
@@ -162,10 +238,11 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   const task::Path* path = task.path ? &*task.path : nullptr;
   // The controller's own model: the payload of `controller.model.payload` where the task gives
   // one (a model error the plant does not share).
-  control::HybridController controller(
-      task.robot, options.T_world_base,
-      control::modelPayload(payload_spec, settings.controller.model_payload), settings.controller,
-      task.task_frame, path, dt);
+  control::GrippedPayload model_payload =
+      control::modelPayload(payload_spec, settings.controller.model_payload);
+  model_payload.p_payload_origin = payload.p_payload_origin;
+  control::HybridController controller(task.robot, options.T_world_base, model_payload,
+                                       settings.controller, task.task_frame, path, dt);
   control::HybridPhases phases(task, dt);
 
   // The log.
@@ -194,6 +271,10 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   const int c_tilt = log.add("tilt");
   const int c_moment = log.add("contact_moment");
   const int c_lateral_est = log.add("path_error_est");
+  // Peg-in-hole: how deep the peg's base centre is below the mouth, along the axis (m).
+  // and how far its axis is from the hole's (m).
+  const int c_depth = task.settings.scene.hole ? log.add("depth") : -1;
+  const int c_axis_offset = task.settings.scene.hole ? log.add("axis_offset") : -1;
   const int n = task.robot.dof();
   std::vector<int> c_q(n), c_tau(n);
   for (int j = 0; j < n; ++j) c_q[j] = log.add("q" + std::to_string(j + 1));
@@ -216,7 +297,8 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
     cyl.shape = ReplayShape::kCylinder;
     cyl.size = Eigen::Vector3d(payload_spec.radius, payload_spec.height, 0);
     replay->addBody(cyl);
-    replay->setPlane(Eigen::Vector3d(0, 0, plane_z), Eigen::Vector3d::UnitZ());
+    if (scene_options.plane)
+      replay->setPlane(Eigen::Vector3d(0, 0, plane_z), Eigen::Vector3d::UnitZ());
     if (path) {
       std::vector<Eigen::Vector3d> pts;
       const int k = std::max(2, static_cast<int>(path->length() / 0.005));
@@ -229,6 +311,9 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
     replay->reserve(settings.sim.duration);
   }
   const int payload_replay = replay ? static_cast<int>(replay->bodyCount()) - 1 : -1;
+  const int environment_replay =
+      replay ? addEnvironmentReplay(*replay, scene_options, T_world_payload_start, p_payload_base)
+             : -1;
   model::Workspace replay_ws(arm_world);
 
   Eigen::VectorXd q(n), qd(n), tau(n);
@@ -301,21 +386,21 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
         t < d.push_start + d.push_duration - 0.5 * dt) {
       scene.pushPayload(cs.T_world_task.linear() * d.push_force_task);
     }
-    const Eigen::Vector3d base_before = scene.baseCenter();
+    const Eigen::Vector3d origin_before = scene.payloadPose() * payload.p_payload_origin;
     const double t2 = cpuMicroseconds();
     world.step();
     const double t3 = cpuMicroseconds();
 
     // Ground truth in the task frame at the path point nearest to the true base centre.
-    const ContactWrench contact = scene.contact(base_before);
-    const Eigen::Vector3d base_now = scene.baseCenter();
+    const ContactWrench contact = scene.contact(origin_before);
+    const Eigen::Vector3d origin_now = scene.payloadPose() * payload.p_payload_origin;
     task::PathPoint gt_point;
     Eigen::Matrix3d R_wt = task.task_frame.R_world_task;
     if (path) {
-      gt_point = path->closestPoint(base_now.head<2>(), cs.path_point.s, 0.05);
+      gt_point = path->closestPoint(origin_now.head<2>(), cs.path_point.s, 0.05);
       R_wt = task.task_frame.rotationAt(gt_point);
     }
-    Eigen::Matrix<double, 6, 1> twist_world = scene.payloadTwistAt(base_now);
+    Eigen::Matrix<double, 6, 1> twist_world = scene.payloadTwistAt(origin_now);
     Eigen::Matrix<double, 6, 1> twist_task, wrench_task;
     twist_task << R_wt.transpose() * twist_world.head<3>(),
         R_wt.transpose() * twist_world.tail<3>();
@@ -349,6 +434,12 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
     log.set(c_tilt, tilt);
     log.set(c_moment, contact.points > 0 ? std::hypot(wrench_task[3], wrench_task[4]) : kNaN);
     log.set(c_lateral_est, cs.path_point.lateral);
+    if (c_depth >= 0) {
+      const task::SceneSettings::Hole& h = *task.settings.scene.hole;
+      const Eigen::Vector3d r = T_world_payload * p_payload_base - h.center;
+      log.set(c_depth, -r.dot(h.axis));
+      log.set(c_axis_offset, (r - r.dot(h.axis) * h.axis).norm());
+    }
     for (int j = 0; j < n; ++j) {
       log.set(c_q[j], q[j]);
       log.set(c_tau[j], tau[j]);
@@ -360,9 +451,12 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
       replay->beginFrame(t);
       replay->setRobotPoses(arm_world, replay_ws);
       replay->setPose(payload_replay, T_world_payload);
+      if (environment_replay >= 0)
+        replay->setPose(environment_replay,
+                        scene_options.hole ? scene_options.hole->T_world_hole : T_world_payload);
       Eigen::Isometry3d T_task = Eigen::Isometry3d::Identity();
       T_task.linear() = R_wt;
-      T_task.translation() = base_now;
+      T_task.translation() = origin_now;
       replay->setTaskFrame(T_task);
       if (contact.points > 0) replay->setContact(contact.cop_world, contact.force_world);
     }

@@ -32,8 +32,22 @@ GrippedPayload grippedPayload(const task::SceneSettings::Payload& spec) {
   GrippedPayload payload;
   payload.inertial = model::solidCylinder(spec.mass, spec.radius, spec.height);
   payload.T_tool_payload = spec.T_tool_payload;
-  payload.p_payload_base = Eigen::Vector3d(0, 0, -0.5 * spec.height);
+  payload.p_payload_origin = Eigen::Vector3d(0, 0, -0.5 * spec.height);
   return payload;
+}
+
+Eigen::Vector3d taskOriginInPayload(const task::TaskFrameSpec& frame,
+                                    const task::SceneSettings::Payload& spec,
+                                    const Eigen::Isometry3d& T_world_payload_start) {
+  switch (frame.origin) {
+    case task::TaskFrameSpec::Origin::kPayloadBaseCenter:
+      return Eigen::Vector3d(0, 0, -0.5 * spec.height);
+    case task::TaskFrameSpec::Origin::kTool:
+      return spec.T_tool_payload.inverse().translation();
+    case task::TaskFrameSpec::Origin::kWorldPoint:
+      return T_world_payload_start.inverse() * frame.origin_world;
+  }
+  return Eigen::Vector3d::Zero();
 }
 
 GrippedPayload modelPayload(const task::SceneSettings::Payload& spec,
@@ -65,7 +79,7 @@ HybridController::HybridController(const model::RobotModel& robot,
     throw std::invalid_argument("the hybrid controller needs a 6-joint arm (this one has " +
                                 std::to_string(model_.dof()) + ")");
   }
-  const Eigen::Vector3d p_tool_o = payload.T_tool_payload * payload.p_payload_base;
+  const Eigen::Vector3d p_tool_o = payload.T_tool_payload * payload.p_payload_origin;
   p_link_o_ = model::toolPointInLastLink(model_, p_tool_o);
   p_joint_o_ = model_.T_last_tool * p_tool_o;
   T_joint_tool_ = model_.T_last_tool;

@@ -18,10 +18,47 @@ Vector6d gains(const yaml::Reader& r, const YAML::Node& node, const std::string&
   return v;
 }
 
+/// A direction (any non-zero length), normalised.
+Eigen::Vector3d unitVector(const yaml::Reader& r, const YAML::Node& node, const std::string& what) {
+  const Eigen::Vector3d v = r.vector3(node, what);
+  if (!(v.norm() > 1e-9)) r.fail(node, what + " must be a non-zero vector");
+  return v.normalized();
+}
+
+SceneSettings::Hole readHole(const yaml::Reader& r, const YAML::Node& node) {
+  r.expectKeys(node, "scene.hole",
+               {"center", "axis", "radius", "depth", "chamfer", "misalignment"});
+  SceneSettings::Hole h;
+  h.center = r.vector3(r.require(node, "center", "scene.hole"), "hole center");
+  if (auto v = r.optional(node, "axis")) h.axis = unitVector(r, *v, "hole axis");
+  h.radius = r.positive(r.require(node, "radius", "scene.hole"), "hole radius");
+  h.depth = r.positive(r.require(node, "depth", "scene.hole"), "hole depth");
+  if (auto v = r.optional(node, "chamfer")) h.chamfer = r.nonNegative(*v, "hole chamfer");
+  if (auto v = r.optional(node, "misalignment")) {
+    const Eigen::VectorXd m = r.vector(*v, "hole misalignment", 2);
+    h.misalignment = m.head<2>();
+  }
+  return h;
+}
+
+SceneSettings::Crank readCrank(const yaml::Reader& r, const YAML::Node& node) {
+  r.expectKeys(node, "scene.crank", {"center", "axis", "radius", "friction_torque"});
+  SceneSettings::Crank c;
+  c.center = r.vector3(r.require(node, "center", "scene.crank"), "crank center");
+  if (auto v = r.optional(node, "axis")) c.axis = unitVector(r, *v, "crank axis");
+  c.radius = r.positive(r.require(node, "radius", "scene.crank"), "crank radius");
+  if (auto v = r.optional(node, "friction_torque"))
+    c.friction_torque = r.nonNegative(*v, "crank friction_torque");
+  return c;
+}
+
 SceneSettings readScene(const yaml::Reader& r, const YAML::Node& node) {
   SceneSettings s;
-  r.expectKeys(node, "scene",
-               {"plane", "payload", "base_ring", "solver_iterations", "joint_friction"});
+  r.expectKeys(
+      node, "scene",
+      {"plane", "payload", "base_ring", "solver_iterations", "joint_friction", "hole", "crank"});
+  if (auto hole = r.optional(node, "hole")) s.hole = readHole(r, *hole);
+  if (auto crank = r.optional(node, "crank")) s.crank = readCrank(r, *crank);
   if (auto plane = r.optional(node, "plane")) {
     r.expectKeys(*plane, "scene.plane", {"height", "friction"});
     if (auto v = r.optional(*plane, "height")) s.plane.height = r.number(*v, "plane height");

@@ -313,10 +313,10 @@ TimeFunction readTimeFunction(const Reader& r, const YAML::Node& node, AxisQuant
   const std::string qn = name(q);
   TimeFunction f;
   if (node.IsScalar() && node.Scalar() == "path-speed") {
-    if (q.quantity != Quantity::kTwist || !isLinear(q.axis)) {
+    if (q.quantity != Quantity::kTwist || q.axis != Axis::kX) {
       r.fail(node,
-             "path-speed is a speed along the path (m/s): it can be the reference of v_x, "
-             "v_y or v_z, not of " +
+             "path-speed is the speed along the path (m/s), the reference of v_x (the task "
+             "frame's x is the path tangent), not of " +
                  qn);
     }
     if (!has_path) r.fail(node, "path-speed needs a path: section");
@@ -741,6 +741,61 @@ std::vector<Expectation> readExpect(const Reader& r, const YAML::Node& node,
   return out;
 }
 
+/// The node of `scene.<part>` (the file has it when the settings do).
+YAML::Node scenePart(const Reader& r, const YAML::Node& root, const char* part) {
+  return r.require(r.require(root, "scene", "the task"), part, "scene");
+}
+
+/// The scene must hold what the contact model needs, and the task frame must sit where that
+/// model's natural constraints hold (Mason 1981: they are stated in a frame at the contact).
+void checkContactScene(const Reader& r, const YAML::Node& root, const HybridTask& task) {
+  const SceneSettings& scene = task.settings.scene;
+  const ContactType type = task.contact.type;
+  const std::string cname(contactName(type));
+  const YAML::Node contact_node = r.optional(root, "contact") ? *r.optional(root, "contact") : root;
+  const YAML::Node frame_node = r.require(root, "task_frame", "the task");
+  const Eigen::Vector3d z_task = task.task_frame.R_world_task.col(2);
+  if (scene.hole && type != ContactType::kPegInHole)
+    r.fail(scenePart(r, root, "hole"),
+           "scene.hole is the peg-in-hole scene; contact is '" + cname + "'");
+  if (scene.crank && type != ContactType::kRevoluteCrank)
+    r.fail(scenePart(r, root, "crank"),
+           "scene.crank is the revolute-crank scene; contact is '" + cname + "'");
+  if (type == ContactType::kPegInHole) {
+    if (!scene.hole) r.fail(contact_node, "contact 'peg-in-hole' needs a scene.hole");
+    const SceneSettings::Hole& h = *scene.hole;
+    const YAML::Node hole = scenePart(r, root, "hole");
+    if (!(h.radius > scene.payload.radius))
+      r.fail(hole, "hole radius " + str(h.radius) +
+                       " m leaves no clearance around the peg (payload radius " +
+                       str(scene.payload.radius) + " m)");
+    // The tip's rim lands on the chamfer (radii radius .. radius + chamfer) or inside the hole.
+    const double reach = h.radius + h.chamfer - scene.payload.radius;
+    if (h.misalignment.norm() >= reach) {
+      std::ostringstream m;
+      m << "the peg's misalignment " << h.misalignment.norm()
+        << " m misses the mouth: its tip lands beside the chamfer unless the misalignment is "
+           "below hole radius + chamfer - peg radius = "
+        << reach << " m";
+      r.fail(hole, m.str());
+    }
+    if (task.path) r.fail(*r.optional(root, "path"), "a peg-in-hole task has no path");
+    if (task.task_frame.moves_with_path || std::abs(z_task.dot(h.axis)) < 1 - 1e-9)
+      r.fail(frame_node, "contact 'peg-in-hole': the task frame's z must be the hole axis");
+  }
+  if (type == ContactType::kRevoluteCrank) {
+    if (!scene.crank) r.fail(contact_node, "contact 'revolute-crank' needs a scene.crank");
+    const SceneSettings::Crank& c = *scene.crank;
+    if (task.path) r.fail(*r.optional(root, "path"), "a revolute-crank task has no path");
+    const bool on_axle = task.task_frame.origin == TaskFrameSpec::Origin::kWorldPoint &&
+                         (task.task_frame.origin_world - c.center).cross(c.axis).norm() < 1e-9;
+    if (!on_axle || std::abs(z_task.dot(c.axis)) < 1 - 1e-9)
+      r.fail(frame_node,
+             "contact 'revolute-crank': the task frame's origin must be a point of the axle and "
+             "its z the crank axis (a revolute pair blocks v and w_x, w_y there)");
+  }
+}
+
 }  // namespace
 
 HybridTask readHybridTask(const Reader& r) {
@@ -780,6 +835,8 @@ HybridTask readHybridTask(const Reader& r) {
   task.task_frame =
       readTaskFrame(r, r.require(root, "task_frame", "the task"), task.path, task.contact);
 
+  checkContactScene(r, root, task);
+
   const YAML::Node constraints = r.require(root, "constraints", "the task");
   r.expectKeys(constraints, "constraints", {"natural", "artificial"});
   task.natural = readNatural(r, constraints, task.contact);
@@ -812,6 +869,12 @@ HybridTask readHybridTask(const Reader& r) {
     }
     finishPhase(p, task.path_speed.duration());
     task.phases.push_back(std::move(p));
+  }
+  for (const Phase& p : task.phases) {
+    if (!p.follows_path || task.task_frame.moves_with_path) continue;
+    r.fail(constraints, "phase '" + p.name +
+                            "' follows the path (path-speed or {path: end}), which needs the task "
+                            "frame's x on the path tangent (task_frame x: path-tangent)");
   }
   task.nominal_duration = 0;
   for (const Phase& p : task.phases) {

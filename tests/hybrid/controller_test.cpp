@@ -78,7 +78,7 @@ TEST_CASE("a free payload's predicted reading maps to zero contact wrench; σ_mi
   // σ_min by warm-started power iteration equals the SVD's after 50 steps at a fixed q.
   model::Workspace ws(c.model());
   const Eigen::Vector3d p_link = model::toolPointInLastLink(
-      c.model(), payloadOf(task).T_tool_payload * payloadOf(task).p_payload_base);
+      c.model(), payloadOf(task).T_tool_payload * payloadOf(task).p_payload_origin);
   const Eigen::MatrixXd J = kinematics::pointJacobian(c.model(), ws, q, 5, p_link);
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
   CHECK(c.state().sigma_min == Approx(svd.singularValues()[5]).epsilon(1e-6));
@@ -141,7 +141,7 @@ TEST_CASE("near the wrist singularity the joint acceleration is the damped least
 
   model::Workspace ws(c.model());
   const Eigen::Vector3d p_link = model::toolPointInLastLink(
-      c.model(), payloadOf(task).T_tool_payload * payloadOf(task).p_payload_base);
+      c.model(), payloadOf(task).T_tool_payload * payloadOf(task).p_payload_origin);
   const Eigen::MatrixXd J = kinematics::pointJacobian(c.model(), ws, q, 5, p_link);
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const Eigen::VectorXd sigma = svd.singularValues();

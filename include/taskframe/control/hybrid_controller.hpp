@@ -4,8 +4,9 @@
 /// force/velocity control").
 ///
 /// Frames: W world (the model is placed so its base frame is W), T task frame with origin o_T at
-/// the payload's base centre. Twists [v; ω] are the payload's absolute twist at o_T, wrenches
-/// [f; m] what the payload applies to the environment at o_T; both in T's coordinates.
+/// a point fixed on the payload (GrippedPayload::p_payload_origin; by default the base centre).
+/// Twists [v; ω] are the payload's absolute twist at o_T, wrenches [f; m] what the payload applies
+/// to the environment at o_T; both in T's coordinates.
 ///
 /// The controller sees only q, q̇ and the wrist sensor (the wrench the payload applies to the
 /// flange, tool axes, about the tool origin). Its step allocates nothing and throws nothing; all
@@ -35,8 +36,17 @@ using Vector6i = Eigen::Matrix<int, 6, 1>;
 struct GrippedPayload {
   model::PayloadInertial inertial;  ///< payload frame
   Eigen::Isometry3d T_tool_payload = Eigen::Isometry3d::Identity();
-  Eigen::Vector3d p_payload_base = Eigen::Vector3d::Zero();  ///< o_T in the payload frame, m
+  /// o_T in the payload frame, m: a point fixed on the payload (task_frame.origin; see
+  /// taskOriginInPayload).
+  Eigen::Vector3d p_payload_origin = Eigen::Vector3d::Zero();
 };
+
+/// o_T in the payload frame for `task_frame.origin` (m): the base centre (0, 0, −height/2), the
+/// tool origin, or the payload point at the world point `origin: [x, y, z]` when the payload is
+/// at `T_world_payload_start` (so a frame on a crank's axle stays there as the handle turns).
+Eigen::Vector3d taskOriginInPayload(const task::TaskFrameSpec& frame,
+                                    const task::SceneSettings::Payload& spec,
+                                    const Eigen::Isometry3d& T_world_payload_start);
 
 /// The task file's gripped cylinder as the controller knows it: a solid cylinder whose base
 /// centre (the task origin) is at z = −height/2 in the payload frame.

@@ -39,9 +39,30 @@ struct SceneSettings {
     int spheres = 8;               ///< ≥ 3
     double sphere_radius = 0.002;  ///< m, > 0 and < the payload radius
   };
+  /// `scene.hole` (contact peg-in-hole): a static block with a round hole. The payload is the
+  /// peg; it starts `misalignment` off the axis, just above the mouth.
+  struct Hole {
+    Eigen::Vector3d center = Eigen::Vector3d::Zero();  ///< m, world: centre of the mouth
+    Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();   ///< unit, world: out of the hole
+    double radius = 0;                                 ///< m, > the payload radius (clearance)
+    double depth = 0;                                  ///< m, > 0, mouth to floor
+    double chamfer = 0;  ///< m, ≥ 0: a 45° chamfer widening the mouth to radius + chamfer
+    Eigen::Vector2d misalignment = Eigen::Vector2d::Zero();  ///< m, the peg's start offset
+                                                             ///< from the axis (task x, y)
+  };
+  /// `scene.crank` (contact revolute-crank): a crank on a revolute joint. The payload is its
+  /// handle, welded to the crank arm; the arm turns about `axis` through `center`.
+  struct Crank {
+    Eigen::Vector3d center = Eigen::Vector3d::Zero();  ///< m, world: a point of the axle
+    Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();   ///< unit, world
+    double radius = 0;           ///< m, > 0: axle to the handle's axis (start: along task x)
+    double friction_torque = 0;  ///< N·m, ≥ 0: Coulomb friction of the axle
+  };
   Plane plane;
   Payload payload;
   BaseRing base_ring;
+  std::optional<Hole> hole;
+  std::optional<Crank> crank;
   /// Bullet's constraint solver (projected Gauss–Seidel) iterations per step: the plant's
   /// contact fidelity. 10 keeps the main task 20× faster than real time; the decoupling
   /// measurements need about 100 for a rigid contact (docs/hybrid-control.md, "Plant fidelity").

@@ -1,18 +1,23 @@
 #pragma once
-/// @file The scene of the exam's Exercise 3 in Bullet: a plane (friction 0 by default) at the
-/// task's height and the payload cylinder as a separate rigid body welded to the robot's flange
-/// with a btMultiBodyFixedConstraint, whose impulses are an exact wrist force/torque sensor
-/// (docs/bullet-notes.md, "Force/torque sensing"). The flange–payload pair is filtered out of the
-/// collision pipeline with group/mask bits.
-///
-/// The base contact: a ring of small spheres at the base rim (the notes' measured quiet option:
-/// persistent points, no expiring-point noise), so the base touches the plane on a regular
-/// polygon — a real full-face contact whose centre of pressure and moments are meaningful. The
-/// payload's collision shape is only that ring; its inertia is the solid cylinder's.
+/// @file The scenes of a gripped cylinder in Bullet (issues 4 and 14). The payload cylinder is a
+/// separate rigid body welded to the robot's flange with a btMultiBodyFixedConstraint, whose
+/// impulses are an exact wrist force/torque sensor (docs/bullet-notes.md, "Force/torque
+/// sensing"); the flange–payload pair is filtered out of the collision pipeline with group/mask
+/// bits. The environment is one of:
+/// - a plane (the exam's Exercise 3; friction from the task): the payload collides through a ring
+///   of small spheres at its base rim (the notes' measured quiet option: persistent points), so the
+///   base touches the plane on a regular polygon whose centre of pressure is meaningful;
+/// - a block with a round hole (peg-in-hole): walls, a 45° chamfer, a top plate and a floor made of
+///   boxes; the peg collides through rings of spheres on its side and base;
+/// - a crank (revolute-crank): the payload is the handle, hinged to the world about the crank's
+///   axle (a btHingeConstraint whose motor models the axle's Coulomb friction); the hinge's
+///   reaction is the ground truth.
+/// The payload's inertia is always the solid cylinder's.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <memory>
+#include <optional>
 
 #include "taskframe/sim/contact_wrench.hpp"
 #include "taskframe/sim/robot_body.hpp"
@@ -21,6 +26,8 @@
 class btRigidBody;
 class btMultiBodyFixedConstraint;
 class btCompoundShape;
+class btHingeConstraint;
+struct btJointFeedback;
 
 namespace taskframe::sim {
 
@@ -35,6 +42,19 @@ struct CylinderSceneOptions {
   Eigen::Isometry3d T_tool_payload = Eigen::Isometry3d::Identity();
   int ring_spheres = 8;          ///< spheres on the base rim (≥ 3)
   double sphere_radius = 0.002;  ///< m
+  bool plane = true;             ///< the plane is there (no hole, no crank)
+  struct Hole {
+    Eigen::Isometry3d T_world_hole = Eigen::Isometry3d::Identity();  ///< mouth centre, z out
+    double radius = 0, depth = 0, chamfer = 0;                       ///< m
+    int segments = 48;  ///< boxes around the wall (the hole's section is a regular polygon)
+  };
+  struct Crank {
+    Eigen::Vector3d center = Eigen::Vector3d::Zero();  ///< m, world: a point of the axle
+    Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();   ///< unit, world
+    double friction_torque = 0;                        ///< N·m
+  };
+  std::optional<Hole> hole;
+  std::optional<Crank> crank;
 };
 
 class CylinderScene {
@@ -53,9 +73,11 @@ class CylinderScene {
   /// the tool origin (N, N·m). Exact up to the solver's convergence.
   Eigen::Matrix<double, 6, 1> weldWrenchTool() const;
 
-  /// After a step: the base contact, with moments about `p_world_base` (the base centre at the
-  /// pre-step pose; the manifold points are from the collision pass before the solve).
-  ContactWrench contact(const Eigen::Vector3d& p_world_base) const;
+  /// After a step: what the payload applied to the environment, with moments about `p_world_o`
+  /// (the task origin at the pre-step pose; the manifold points are from the collision pass
+  /// before the solve): the contact points' normal and friction impulses, or the crank hinge's
+  /// reaction. The centre-of-pressure margin is the base ring's, on the plane only.
+  ContactWrench contact(const Eigen::Vector3d& p_world_o) const;
 
   /// The payload's pose (centre, payload axes) and its twist [v; ω] at `p_world` (world axes).
   Eigen::Isometry3d payloadPose() const;
@@ -79,8 +101,13 @@ class CylinderScene {
   double plane_height_;
   btRigidBody* plane_ = nullptr;
   btRigidBody* payload_ = nullptr;
+  btRigidBody* hole_ = nullptr;
+  std::unique_ptr<btHingeConstraint> hinge_;
+  std::unique_ptr<btJointFeedback> hinge_feedback_;
   std::unique_ptr<btMultiBodyFixedConstraint> weld_;
   Eigen::Isometry3d T_lastcom_tool_;
+
+  ContactWrench hingeReaction(const Eigen::Vector3d& p_world_o) const;
 };
 
 }  // namespace taskframe::sim
