@@ -110,6 +110,13 @@ TEST_CASE("crank: the handle turns about the axle, the bearing carries no load b
   const double t1 = run.sim_time;
   for (const char* v : {"v_x", "v_y", "v_z", "w_x", "w_y"})
     CHECK(hybrid_test::maxAbs(run.log, v, 0.3, t1) <= 2e-3);
+  // Two independent measurements of the bearing's load agree: the hinge's reaction (Bullet's
+  // joint feedback, the ground truth) and the controller's estimate from the weld's impulses
+  // (the wrist sensor) by Newton–Euler on the handle.
+  for (const char* w : {"f_x", "f_y", "f_z", "m_x", "m_y", "m_z"}) {
+    const std::string est = std::string("est_") + w;
+    CHECK(hybrid_test::maxAbs(run.log, est, 0.5, t1, w) <= 0.01);
+  }
   // Coulomb friction in the axle: turning forward, the handle applies +friction_torque to it.
   CHECK(mean(run.log, "m_z", 1.0, t1) ==
         Approx(task.settings.scene.crank->friction_torque).epsilon(0.01));

@@ -210,9 +210,14 @@ TEST_CASE("Malformed hybrid tasks give the exact message at LINE:COL") {
        "0.05,"},
       {"path-speed on a force axis",
        {{9, "  artificial: {v_x: path-speed, v_y: 0, f_z: path-speed, m_x: 0, m_y: 0, w_z: 0}"}},
-       "9:47: error: path-speed is a speed along the path (m/s): it can be the reference of v_x, "
-       "v_y or v_z, not of f_z",
+       "9:47: error: path-speed is the speed along the path (m/s), the reference of v_x (the "
+       "task frame's x is the path tangent), not of f_z",
        "path-speed, m_x"},
+      {"path-speed across the path",
+       {{9, "  artificial: {v_x: path-speed, v_y: path-speed, f_z: -10, m_x: 0, m_y: 0, w_z: 0}"}},
+       "9:38: error: path-speed is the speed along the path (m/s), the reference of v_x (the "
+       "task frame's x is the path tangent), not of v_y",
+       "path-speed, f_z"},
       {"path-tangent without a path",
        {{6, ""}, {9, "  artificial: {v_x: 0.01, v_y: 0, f_z: -10, m_x: 0, m_y: 0, w_z: 0}"}},
        "4:63: error: task_frame x: path-tangent needs a path: section",
