@@ -128,16 +128,25 @@ CylinderScene::CylinderScene(World& world, RobotBody& robot, const CylinderScene
   // The payload: collision shape = ring of spheres on the base rim (and, for a peg, rings up its
   // side every centimetre), inertia = solid cylinder.
   auto* compound = world.keep(std::make_unique<btCompoundShape>());
-  const double z_base = -0.5 * options.height + options.sphere_radius;
-  addSphereRing(world, *compound, options.ring_spheres, options.radius, options.sphere_radius,
-                z_base);
-  if (options.hole) {
-    constexpr int kSideSpheres = 16;  // the ring's polygon is within 2 % of the radius
-    for (double z = z_base + 0.01; z < 0.5 * options.height - options.sphere_radius; z += 0.01)
-      addSphereRing(world, *compound, kSideSpheres, options.radius, options.sphere_radius, z);
+  const Eigen::Vector3d p_base = basePoint();
+  if (options.sphere) {
+    auto* sphere = world.keep(std::make_unique<btSphereShape>(options.radius));
+    btTransform centre;
+    centre.setIdentity();
+    compound->addChildShape(centre, sphere);
+  } else {
+    const double z_base = p_base.z() + options.sphere_radius;
+    addSphereRing(world, *compound, options.ring_spheres, options.radius, options.sphere_radius,
+                  z_base);
+    if (options.hole) {
+      constexpr int kSideSpheres = 16;  // the ring's polygon is within 2 % of the radius
+      for (double z = z_base + 0.01; z < 0.5 * options.height - options.sphere_radius; z += 0.01)
+        addSphereRing(world, *compound, kSideSpheres, options.radius, options.sphere_radius, z);
+    }
   }
   const model::PayloadInertial inertial =
-      model::solidCylinder(options.mass, options.radius, options.height);
+      options.sphere ? model::solidSphere(options.mass, options.radius)
+                     : model::solidCylinder(options.mass, options.radius, options.height);
   btRigidBody::btRigidBodyConstructionInfo info(
       options.mass, nullptr, compound,
       btVector3(inertial.inertia(0, 0), inertial.inertia(1, 1), inertial.inertia(2, 2)));
@@ -247,7 +256,7 @@ ContactWrench CylinderScene::contact(const Eigen::Vector3d& p_world_o) const {
   }
   if (c.points > 0 && c.normal_force > 0) {
     c.cop_world = Eigen::Vector3d(weighted_x, weighted_y, weighted_z) / c.normal_force;
-    if (!plane_) return c;
+    if (!plane_ || options_.sphere) return c;
     const Eigen::Vector3d p_world_base = baseCenter();
     // Margin inside the regular polygon of the sphere ring (inradius ρ cos(π/N)), measured in
     // the base face's axes.
@@ -280,6 +289,10 @@ ContactWrench CylinderScene::hingeReaction(const Eigen::Vector3d& p_world_o) con
   return c;
 }
 
+Eigen::Vector3d CylinderScene::basePoint() const {
+  return Eigen::Vector3d(0, 0, options_.sphere ? -options_.radius : -0.5 * options_.height);
+}
+
 Eigen::Isometry3d CylinderScene::payloadPose() const {
   const btTransform& T = payload_->getCenterOfMassTransform();
   Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
@@ -298,9 +311,7 @@ Eigen::Matrix<double, 6, 1> CylinderScene::payloadTwistAt(const Eigen::Vector3d&
   return out;
 }
 
-Eigen::Vector3d CylinderScene::baseCenter() const {
-  return payloadPose() * Eigen::Vector3d(0, 0, -0.5 * options_.height);
-}
+Eigen::Vector3d CylinderScene::baseCenter() const { return payloadPose() * basePoint(); }
 
 void CylinderScene::setPlaneHeight(double height) {
   plane_height_ = height;

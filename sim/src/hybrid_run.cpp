@@ -174,7 +174,7 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   const model::RobotModel arm_world = model::placedAt(task.robot, options.T_world_base);
   control::LastBodyFrame base_frame;
   const Eigen::Isometry3d T_joint_payload = arm_world.T_last_tool * payload.T_tool_payload;
-  const Eigen::Vector3d p_payload_base(0, 0, -0.5 * payload_spec.height);
+  const Eigen::Vector3d p_payload_base = payload_spec.basePoint();
   base_frame.p_joint = T_joint_payload * p_payload_base;
   base_frame.R_joint = T_joint_payload.linear();
   const Eigen::Isometry3d T_start = startPose(task, options.start_clearance);
@@ -226,6 +226,7 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   scene_options.plane_friction = settings.scene.plane.friction;
   scene_options.radius = payload_spec.radius;
   scene_options.height = payload_spec.height;
+  scene_options.sphere = payload_spec.shape == task::SceneSettings::Payload::Shape::kSphere;
   scene_options.mass = payload_spec.mass;
   scene_options.T_tool_payload = payload_spec.T_tool_payload;
   scene_options.ring_spheres = task.settings.scene.base_ring.spheres;
@@ -294,7 +295,7 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
     replay->addRobot(arm_world);
     ReplayBody cyl;
     cyl.name = "payload";
-    cyl.shape = ReplayShape::kCylinder;
+    cyl.shape = scene_options.sphere ? ReplayShape::kSphere : ReplayShape::kCylinder;
     cyl.size = Eigen::Vector3d(payload_spec.radius, payload_spec.height, 0);
     replay->addBody(cyl);
     if (scene_options.plane)

@@ -26,13 +26,20 @@ Eigen::Matrix3d expSo3(const Eigen::Vector3d& w) {
   return Eigen::AngleAxisd(angle, w / angle).toRotationMatrix();
 }
 
+/// The solid cylinder or sphere of the task's payload, with `mass` (kg).
+model::PayloadInertial payloadInertial(const task::SceneSettings::Payload& spec, double mass) {
+  return spec.shape == task::SceneSettings::Payload::Shape::kSphere
+             ? model::solidSphere(mass, spec.radius)
+             : model::solidCylinder(mass, spec.radius, spec.height);
+}
+
 }  // namespace
 
 GrippedPayload grippedPayload(const task::SceneSettings::Payload& spec) {
   GrippedPayload payload;
-  payload.inertial = model::solidCylinder(spec.mass, spec.radius, spec.height);
+  payload.inertial = payloadInertial(spec, spec.mass);
   payload.T_tool_payload = spec.T_tool_payload;
-  payload.p_payload_origin = Eigen::Vector3d(0, 0, -0.5 * spec.height);
+  payload.p_payload_origin = spec.basePoint();
   return payload;
 }
 
@@ -41,7 +48,7 @@ Eigen::Vector3d taskOriginInPayload(const task::TaskFrameSpec& frame,
                                     const Eigen::Isometry3d& T_world_payload_start) {
   switch (frame.origin) {
     case task::TaskFrameSpec::Origin::kPayloadBaseCenter:
-      return Eigen::Vector3d(0, 0, -0.5 * spec.height);
+      return spec.basePoint();
     case task::TaskFrameSpec::Origin::kTool:
       return spec.T_tool_payload.inverse().translation();
     case task::TaskFrameSpec::Origin::kWorldPoint:
@@ -54,7 +61,7 @@ GrippedPayload modelPayload(const task::SceneSettings::Payload& spec,
                             const task::ControllerSettings::ModelPayload& model) {
   GrippedPayload payload = grippedPayload(spec);
   const double mass = model.mass.value_or(spec.mass);
-  payload.inertial = model::solidCylinder(mass, spec.radius, spec.height);
+  payload.inertial = payloadInertial(spec, mass);
   if (model.com) payload.inertial.com = *model.com;
   if (model.inertia) payload.inertial.inertia = model.inertia->asDiagonal();
   return payload;

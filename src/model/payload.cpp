@@ -12,6 +12,13 @@ PayloadInertial solidCylinder(double mass, double radius, double height) {
   return p;
 }
 
+PayloadInertial solidSphere(double mass, double radius) {
+  PayloadInertial p;
+  p.mass = mass;
+  p.inertia = Eigen::Matrix3d::Identity() * (0.4 * mass * radius * radius);
+  return p;
+}
+
 RobotModel withPayload(const RobotModel& robot, const PayloadInertial& payload,
                        const Eigen::Isometry3d& T_tool_payload) {
   RobotModel out = robot;

@@ -67,7 +67,15 @@ SceneSettings readScene(const yaml::Reader& r, const YAML::Node& node) {
   }
   if (auto payload = r.optional(node, "payload")) {
     r.expectKeys(*payload, "scene.payload", {"shape", "radius", "height", "mass", "grasp"});
-    if (auto v = r.optional(*payload, "shape")) r.choice(*v, "payload shape", {"cylinder"});
+    if (auto v = r.optional(*payload, "shape")) {
+      if (r.choice(*v, "payload shape", {"cylinder", "sphere"}) == "sphere")
+        s.payload.shape = SceneSettings::Payload::Shape::kSphere;
+    }
+    if (s.payload.shape == SceneSettings::Payload::Shape::kSphere) {
+      if (auto v = r.optional(*payload, "height")) r.fail(*v, "a sphere payload has no height");
+      if (auto v = r.optional(node, "base_ring"))
+        r.fail(*v, "scene.base_ring is a cylinder's base contact; the sphere touches at one point");
+    }
     if (auto v = r.optional(*payload, "radius"))
       s.payload.radius = r.positive(*v, "payload radius");
     if (auto v = r.optional(*payload, "height"))

@@ -755,6 +755,20 @@ void checkContactScene(const Reader& r, const YAML::Node& root, const HybridTask
   const YAML::Node contact_node = r.optional(root, "contact") ? *r.optional(root, "contact") : root;
   const YAML::Node frame_node = r.require(root, "task_frame", "the task");
   const Eigen::Vector3d z_task = task.task_frame.R_world_task.col(2);
+  // A face needs a cylinder's base, a point contact a sphere's (the formalism's point contact
+  // transmits no moment about it: only a sphere's stays a point as the payload turns).
+  const bool sphere = scene.payload.shape == SceneSettings::Payload::Shape::kSphere;
+  if (sphere != (type == ContactType::kPointOnPlane) && type != ContactType::kNone &&
+      type != ContactType::kFree) {
+    const YAML::Node payload =
+        r.optional(root, "scene") && r.optional(*r.optional(root, "scene"), "payload")
+            ? scenePart(r, root, "payload")
+            : contact_node;
+    r.fail(payload, sphere ? "a sphere payload makes a point contact; contact is '" + cname + "'"
+                           : "contact '" + cname +
+                                 "' needs a sphere payload (scene.payload.shape: sphere): a "
+                                 "cylinder's base would touch with its face or its rim");
+  }
   if (scene.hole && type != ContactType::kPegInHole)
     r.fail(scenePart(r, root, "hole"),
            "scene.hole is the peg-in-hole scene; contact is '" + cname + "'");

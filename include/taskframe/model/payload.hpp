@@ -20,6 +20,10 @@ struct PayloadInertial {
 /// along z: I_zz = m r²/2, I_xx = I_yy = m (3 r² + h²)/12 (any table of moments of inertia).
 PayloadInertial solidCylinder(double mass, double radius, double height);
 
+/// A solid sphere of `mass` (kg) and `radius` (m), centred on its frame: I = 2 m r²/5 about any
+/// axis through the centre (any table of moments of inertia).
+PayloadInertial solidSphere(double mass, double radius);
+
 /// The robot with `payload` (placed at T_tool_payload in the tool frame) merged into its last
 /// body: composite mass, centre of mass and inertia by the parallel-axis theorem (Steiner;
 /// Featherstone, Rigid Body Dynamics Algorithms, §2.13).

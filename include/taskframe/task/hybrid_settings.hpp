@@ -25,13 +25,23 @@ struct SceneSettings {
     double friction = 0.0;  ///< Coulomb coefficient, ≥ 0
   };
   struct Payload {
-    double radius = 0.04;  ///< m, cylinder radius
+    enum class Shape {
+      kCylinder,  ///< a solid cylinder, axis along the payload frame's z (a face, a peg, a handle)
+      kSphere,    ///< a solid sphere (a stylus tip: point-on-plane)
+    };
+    Shape shape = Shape::kCylinder;
+    double radius = 0.04;  ///< m, cylinder or sphere radius
     double height = 0.12;  ///< m, cylinder height (axis along the payload frame's z)
     double mass = 0.8;     ///< kg, > 0
     /// Payload frame in the tool frame. The payload frame's origin is the cylinder's centre,
     /// its z axis the cylinder axis; the base face is at z = −height/2, so the task origin
     /// `payload-base-center` is T_tool_payload · (0, 0, −height/2).
     Eigen::Isometry3d T_tool_payload = Eigen::Isometry3d::Identity();
+    /// The payload's lowest point along −z of its frame (m, payload frame): the base face's
+    /// centre (0, 0, −height/2) of a cylinder, the pole (0, 0, −radius) of a sphere.
+    Eigen::Vector3d basePoint() const {
+      return Eigen::Vector3d(0, 0, shape == Shape::kSphere ? -radius : -0.5 * height);
+    }
   };
   /// The payload's base as the plant sees it: a ring of small spheres at the rim, which gives a
   /// persistent full-face contact (docs/bullet-notes.md, "Contact wrench").

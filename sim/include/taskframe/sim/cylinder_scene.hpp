@@ -37,6 +37,8 @@ struct CylinderSceneOptions {
   double radius = 0.04;       ///< m
   double height = 0.12;       ///< m
   double mass = 0.8;          ///< kg
+  bool sphere =
+      false;  ///< a solid sphere of `radius` (collision: the sphere itself), not a cylinder
   /// Payload frame (centre, z = cylinder axis) in the tool frame; the base in contact is the
   /// face at z = −height/2.
   Eigen::Isometry3d T_tool_payload = Eigen::Isometry3d::Identity();
@@ -82,8 +84,10 @@ class CylinderScene {
   /// The payload's pose (centre, payload axes) and its twist [v; ω] at `p_world` (world axes).
   Eigen::Isometry3d payloadPose() const;
   Eigen::Matrix<double, 6, 1> payloadTwistAt(const Eigen::Vector3d& p_world) const;
-  /// The base centre (world) at the payload's current pose.
+  /// The base centre (world) at the payload's current pose (a sphere's lowest pole).
   Eigen::Vector3d baseCenter() const;
+  /// The base centre (or pole) in the payload frame, m.
+  Eigen::Vector3d basePoint() const;
 
   /// Moves the plane to world height `height` (m), e.g. for the plane-drop fault.
   void setPlaneHeight(double height);
