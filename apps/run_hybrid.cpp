@@ -138,6 +138,14 @@ Json hybridSummary(const task::HybridTask& task, const sim::HybridRunResult& run
   contact["loss_detected_at"] = run.contact_lost ? Json(run.contact_lost_at) : Json();
   contact["safe_hold"] = run.contact_lost;
   s["contact"] = contact;
+  // The arm's own collision with the environment (null when none): the run stopped there.
+  Json collision = Json();
+  if (run.collision_link >= 0) {
+    collision = Json::object();
+    collision["link"] = task.robot.bodies[run.collision_link].name;
+    collision["at"] = run.collision_at;
+  }
+  s["arm_collision"] = collision;
   if (coupling) s["coupling"] = couplingJson(task, *coupling);
   s["real_time_factor"] = run.real_time_factor;
   s["controller_step_us"] = run.controller_step_us;
@@ -276,6 +284,10 @@ int runHybridTask(const yaml::Reader& reader, const RunOptions& options) {
   if (run.diverged) {
     std::cerr << "run failed: " << run.failure << "\n";
     return kExitRunFailed;
+  }
+  if (run.collision_link >= 0) {
+    std::cerr << "run stopped: " << run.failure << "\n";
+    return kExitExpectationFailed;
   }
   if (!ok) {
     std::cerr << "run finished, but "

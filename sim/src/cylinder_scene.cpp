@@ -102,11 +102,10 @@ CylinderScene::CylinderScene(World& world, RobotBody& robot, const CylinderScene
     : world_(world), robot_(robot), options_(options), plane_height_(options.plane_height) {
   if (options.ring_spheres < 3) throw std::invalid_argument("the sphere ring needs >= 3 spheres");
   if (options.plane) {
-    // The plane: a static body whose top face is at plane_height, normal +z.
+    // The plane: a static body whose top face is the x–y plane of T_world_plane, normal its z.
     auto* plane_shape = world.keep(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0.0));
     btRigidBody::btRigidBodyConstructionInfo plane_info(0.0, nullptr, plane_shape);
-    plane_info.m_startWorldTransform.setIdentity();
-    plane_info.m_startWorldTransform.setOrigin(btVector3(0, 0, plane_height_));
+    plane_info.m_startWorldTransform = toBt(options.T_world_plane);
     plane_info.m_friction = options.plane_friction;
     plane_info.m_rollingFriction = 0;
     plane_info.m_spinningFriction = 0;
@@ -314,11 +313,10 @@ Eigen::Matrix<double, 6, 1> CylinderScene::payloadTwistAt(const Eigen::Vector3d&
 Eigen::Vector3d CylinderScene::baseCenter() const { return payloadPose() * basePoint(); }
 
 void CylinderScene::setPlaneHeight(double height) {
+  Eigen::Isometry3d T = options_.T_world_plane;
+  T.translation() += (height - options_.plane_height) * T.linear().col(2);
   plane_height_ = height;
-  btTransform T;
-  T.setIdentity();
-  T.setOrigin(btVector3(0, 0, height));
-  plane_->setWorldTransform(T);
+  plane_->setWorldTransform(toBt(T));
   world_.dynamicsWorld().updateSingleAabb(plane_);
 }
 

@@ -13,6 +13,7 @@
 #include "taskframe/control/hybrid_ik.hpp"
 #include "taskframe/kinematics/forward_kinematics.hpp"
 #include "taskframe/model/payload.hpp"
+#include "taskframe/sim/arm_collision.hpp"
 #include "taskframe/sim/cylinder_scene.hpp"
 #include "taskframe/sim/moving_average.hpp"
 #include "taskframe/sim/replay_recorder.hpp"
@@ -70,9 +71,11 @@ Eigen::Isometry3d startPose(const task::HybridTask& task, double clearance) {
       xy = p0.position;
       tangent = p0.tangent;
     }
-    T.linear() =
-        frameFromZX(Eigen::Vector3d::UnitZ(), Eigen::Vector3d(tangent.x(), tangent.y(), 0));
-    T.translation() << xy.x(), xy.y(), scene.plane.height + clearance;
+    // In the plane frame P: x along the tangent, z the normal, `clearance` above (x, y).
+    const Eigen::Isometry3d T_world_plane = scene.plane.pose();
+    const Eigen::Matrix3d& R_wp = T_world_plane.linear();
+    T.linear() = frameFromZX(R_wp.col(2), R_wp.col(0) * tangent.x() + R_wp.col(1) * tangent.y());
+    T.translation() = T_world_plane * Eigen::Vector3d(xy.x(), xy.y(), clearance);
   }
   return T;
 }
@@ -117,6 +120,38 @@ int addEnvironmentReplay(ReplayRecorder& replay, const CylinderSceneOptions& opt
     return replay.addSegment("crank arm", 0.008, p_payload_base, p_payload_axle, "#8a5a2b");
   }
   return -1;
+}
+
+/// The scene's options from the task: the payload, the plane, the hole or the crank.
+CylinderSceneOptions sceneOptions(const task::HybridTask& task) {
+  const task::SceneSettings& scene = task.settings.scene;
+  CylinderSceneOptions o;
+  o.plane_height = scene.plane.height;
+  o.T_world_plane = scene.plane.pose();
+  o.plane_friction = scene.plane.friction;
+  o.radius = scene.payload.radius;
+  o.height = scene.payload.height;
+  o.sphere = scene.payload.shape == task::SceneSettings::Payload::Shape::kSphere;
+  o.mass = scene.payload.mass;
+  o.T_tool_payload = scene.payload.T_tool_payload;
+  o.ring_spheres = scene.base_ring.spheres;
+  o.sphere_radius = scene.base_ring.sphere_radius;
+  addEnvironment(task, o);
+  return o;
+}
+
+/// The arm's link that touches the environment at `q` (−1: none), found by Bullet's collision
+/// pass in a throw-away world with the task's scene.
+int startCollision(const model::RobotModel& arm_world, const CylinderSceneOptions& scene_options,
+                   const Eigen::VectorXd& q, double dt) {
+  WorldOptions world_options;
+  world_options.dt = dt;
+  World world(arm_world.gravity, world_options);
+  RobotBody robot(world, arm_world);
+  robot.setState(q, Eigen::VectorXd::Zero(arm_world.dof()));
+  CylinderScene scene(world, robot, scene_options);
+  addLinkColliders(robot, arm_world);
+  return linkTouchingEnvironmentNow(world, robot);
 }
 
 }  // namespace
@@ -167,6 +202,8 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   const task::SceneSettings::Payload& payload_spec = settings.scene.payload;
   const double dt = settings.sim.dt;
   const double plane_z = settings.scene.plane.height;
+  const Eigen::Isometry3d T_world_plane = settings.scene.plane.pose();
+  const Eigen::Isometry3d T_plane_world = T_world_plane.inverse();
 
   control::GrippedPayload payload = control::grippedPayload(payload_spec);
 
@@ -178,27 +215,47 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   base_frame.p_joint = T_joint_payload * p_payload_base;
   base_frame.R_joint = T_joint_payload.linear();
   const Eigen::Isometry3d T_start = startPose(task, options.start_clearance);
-  Eigen::VectorXd seed = options.q_seed;
-  if (seed.size() != task.robot.dof()) {
-    seed = Eigen::VectorXd::Zero(task.robot.dof());
+  // Start seeds: the caller's, or for a six-joint arm a tool-down pose and the same with the base
+  // turned half a turn (the other shoulder side). The first that reaches the pose without a link
+  // in the environment wins.
+  CylinderSceneOptions scene_options = sceneOptions(task);
+  std::vector<Eigen::VectorXd> seeds;
+  if (options.q_seed.size() == task.robot.dof()) {
+    seeds.push_back(options.q_seed);
+  } else {
+    Eigen::VectorXd seed = Eigen::VectorXd::Zero(task.robot.dof());
     if (task.robot.dof() == 6) seed << 0, -kPi / 2, kPi / 2, -kPi / 2, -kPi / 2, 0;
     const Eigen::Matrix3d& Rb = options.T_world_base.linear();
     seed[0] += std::atan2(Rb(1, 0), Rb(0, 0));
+    seeds.push_back(seed);
+    seed[0] += kPi;
+    seeds.push_back(seed);
   }
-  const control::IkSolution start = control::solveFramePose(arm_world, base_frame, T_start, seed);
-  if (!start.converged) {
+  control::IkSolution start;
+  int colliding_link = -1;
+  for (const Eigen::VectorXd& seed : seeds) {
+    start = control::solveFramePose(arm_world, base_frame, T_start, seed);
+    if (!start.converged) continue;
+    colliding_link = startCollision(arm_world, scene_options, start.q, dt);
+    if (colliding_link < 0) break;
+  }
+  if (!start.converged || colliding_link >= 0) {
     const Eigen::Vector3d p = T_start.translation();
     std::ostringstream m;
     m << "the start pose (the payload's base centre at (" << p.x() << ", " << p.y() << ", " << p.z()
-      << ") m, " << (task.path ? "above the path start" : "as the scene places it")
-      << ") is out of reach (" << start.position_error * 1000 << " mm away)";
+      << ") m, " << (task.path ? "above the path start" : "as the scene places it") << ") ";
+    if (colliding_link >= 0) {
+      m << "puts link '" << task.robot.bodies[colliding_link].name << "' into the environment";
+    } else {
+      m << "is out of reach (" << start.position_error * 1000 << " mm away)";
+    }
     result.unreachable = m.str();
     result.failure = m.str();
     return result;
   }
   result.q_start = start.q;
   if (task.path) {
-    if (const auto bad = control::firstUnreachable(arm_world, base_frame, *task.path, plane_z,
+    if (const auto bad = control::firstUnreachable(arm_world, base_frame, *task.path, T_world_plane,
                                                    T_start.linear(), start.q)) {
       std::ostringstream m;
       m << "path point s = " << bad->s << " m at (" << bad->point.x() << ", " << bad->point.y()
@@ -221,18 +278,8 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   RobotBody robot(world, arm_world);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(task.robot.dof());
   robot.setState(start.q, zero);
-  CylinderSceneOptions scene_options;
-  scene_options.plane_height = plane_z;
-  scene_options.plane_friction = settings.scene.plane.friction;
-  scene_options.radius = payload_spec.radius;
-  scene_options.height = payload_spec.height;
-  scene_options.sphere = payload_spec.shape == task::SceneSettings::Payload::Shape::kSphere;
-  scene_options.mass = payload_spec.mass;
-  scene_options.T_tool_payload = payload_spec.T_tool_payload;
-  scene_options.ring_spheres = task.settings.scene.base_ring.spheres;
-  scene_options.sphere_radius = task.settings.scene.base_ring.sphere_radius;
-  addEnvironment(task, scene_options);
   CylinderScene scene(world, robot, scene_options);
+  addLinkColliders(robot, arm_world);
   WristSensor sensor(settings.sensor, dt);
 
   // The controller (no Bullet inside).
@@ -299,13 +346,13 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
     cyl.size = Eigen::Vector3d(payload_spec.radius, payload_spec.height, 0);
     replay->addBody(cyl);
     if (scene_options.plane)
-      replay->setPlane(Eigen::Vector3d(0, 0, plane_z), Eigen::Vector3d::UnitZ());
+      replay->setPlane(T_world_plane.translation(), T_world_plane.linear().col(2));
     if (path) {
       std::vector<Eigen::Vector3d> pts;
       const int k = std::max(2, static_cast<int>(path->length() / 0.005));
       for (int i = 0; i <= k; ++i) {
         const task::PathPoint pp = path->at(path->length() * i / k);
-        pts.emplace_back(pp.position.x(), pp.position.y(), plane_z);
+        pts.push_back(T_world_plane * Eigen::Vector3d(pp.position.x(), pp.position.y(), 0));
       }
       replay->setPath(pts);
     }
@@ -398,7 +445,7 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
     task::PathPoint gt_point;
     Eigen::Matrix3d R_wt = task.task_frame.R_world_task;
     if (path) {
-      gt_point = path->closestPoint(origin_now.head<2>(), cs.path_point.s, 0.05);
+      gt_point = path->closestPoint((T_plane_world * origin_now).head<2>(), cs.path_point.s, 0.05);
       R_wt = task.task_frame.rotationAt(gt_point);
     }
     Eigen::Matrix<double, 6, 1> twist_world = scene.payloadTwistAt(origin_now);
@@ -407,7 +454,9 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
         R_wt.transpose() * twist_world.tail<3>();
     wrench_task << R_wt.transpose() * contact.force_world, R_wt.transpose() * contact.moment_world;
     const Eigen::Isometry3d T_world_payload = scene.payloadPose();
-    const double tilt = std::acos(std::clamp(T_world_payload.linear()(2, 2), -1.0, 1.0));
+    // The payload's axis against the plane's normal (the hole's or crank's axis in those scenes).
+    const double tilt = std::acos(
+        std::clamp(T_world_payload.linear().col(2).dot(T_start.linear().col(2)), -1.0, 1.0));
     const double fz_avg = fz_average.push(wrench_task[2]);
     const double t4 = cpuMicroseconds();
 
@@ -466,6 +515,17 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
     bullet_us += t3 - t2;
     sensing_us += (t4 - t3) + (t2 - t1);
     logging_us += t5 - t4;
+    // A link touching the environment stops the run (a real cell's protective stop).
+    if (const int link = linkTouchingEnvironment(world, robot); link >= 0) {
+      result.collision_link = link;
+      result.collision_at = t + dt;
+      std::ostringstream m;
+      m << "link '" << task.robot.bodies[link].name << "' hit the environment at t = " << t + dt
+        << " s";
+      result.failure = m.str();
+      ++step;
+      break;
+    }
   }
   const Clock::time_point loop_end = Clock::now();
   result.cpu_time = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
@@ -474,8 +534,8 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   result.sim_time = step * dt;
   phases.close(result.sim_time);
   result.phases = phases.timeline();
-  result.completed =
-      !result.diverged && (phases.finished() || result.contact_lost || step >= max_steps);
+  result.completed = !result.diverged && result.collision_link < 0 &&
+                     (phases.finished() || result.contact_lost || step >= max_steps);
   result.dls_steps = controller.dlsSteps();
   result.wall_time = std::chrono::duration<double>(loop_end - loop_start).count();
   result.real_time_factor = result.wall_time > 0 ? result.sim_time / result.wall_time : 0;

@@ -79,6 +79,7 @@ HybridController::HybridController(const model::RobotModel& robot,
       payload_(payload),
       gains_(gains),
       task_frame_(task_frame),
+      T_plane_world_(task_frame.T_world_plane.inverse()),
       path_(path),
       dt_(dt),
       last_(model_.dof() - 1) {
@@ -126,7 +127,7 @@ void HybridController::kinematics(const Eigen::VectorXd& q, const Eigen::VectorX
     n_ = dynamics::gravity(model_, ws_, q);
   }
   if (path_) {
-    const Eigen::Vector2d p_plane = p_world_o.head<2>();
+    const Eigen::Vector2d p_plane = (T_plane_world_ * p_world_o).head<2>();
     state_.path_point = path_->closestPoint(p_plane, s_hint_, kPathWindow);
     s_hint_ = state_.path_point.s;
     state_.T_world_task.linear() = task_frame_.rotationAt(state_.path_point);
@@ -192,7 +193,8 @@ void HybridController::reset(const Eigen::VectorXd& q, const Eigen::VectorXd& qd
   // A first pass, then the global closest point (no hint yet).
   kinematics(q, qd);
   if (path_) {
-    state_.path_point = path_->closestPoint(state_.T_world_task.translation().head<2>());
+    state_.path_point =
+        path_->closestPoint((T_plane_world_ * state_.T_world_task.translation()).head<2>());
     s_hint_ = state_.path_point.s;
     state_.T_world_task.linear() = task_frame_.rotationAt(state_.path_point);
   }

@@ -50,7 +50,8 @@ IkSolution solveFramePose(const model::RobotModel& robot, const LastBodyFrame& f
 
 std::optional<Unreachable> firstUnreachable(const model::RobotModel& robot,
                                             const LastBodyFrame& frame, const task::Path& path,
-                                            double z, const Eigen::Matrix3d& R_world_frame,
+                                            const Eigen::Isometry3d& T_world_plane,
+                                            const Eigen::Matrix3d& R_world_frame,
                                             const Eigen::VectorXd& q_start, double step,
                                             double sigma_min) {
   const int samples = std::max(1, static_cast<int>(std::ceil(path.length() / step)));
@@ -60,7 +61,8 @@ std::optional<Unreachable> firstUnreachable(const model::RobotModel& robot,
     const task::PathPoint point = path.at(s);
     Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
     target.linear() = R_world_frame;
-    target.translation() << point.position.x(), point.position.y(), z;
+    target.translation() =
+        T_world_plane * Eigen::Vector3d(point.position.x(), point.position.y(), 0);
     const IkSolution sol = solveFramePose(robot, frame, target, q);
     std::ostringstream why;
     if (!sol.converged) {

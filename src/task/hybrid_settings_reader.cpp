@@ -60,8 +60,16 @@ SceneSettings readScene(const yaml::Reader& r, const YAML::Node& node) {
   if (auto hole = r.optional(node, "hole")) s.hole = readHole(r, *hole);
   if (auto crank = r.optional(node, "crank")) s.crank = readCrank(r, *crank);
   if (auto plane = r.optional(node, "plane")) {
-    r.expectKeys(*plane, "scene.plane", {"height", "friction"});
+    r.expectKeys(*plane, "scene.plane", {"height", "friction", "normal", "point"});
     if (auto v = r.optional(*plane, "height")) s.plane.height = r.number(*v, "plane height");
+    s.plane.point = Eigen::Vector3d(0, 0, s.plane.height);
+    if (auto v = r.optional(*plane, "point")) {
+      if (r.optional(*plane, "height"))
+        r.fail(*v, "scene.plane gives both height and point: a point of the plane fixes it");
+      s.plane.point = r.vector3(*v, "plane point");
+      s.plane.height = s.plane.point.z();
+    }
+    if (auto v = r.optional(*plane, "normal")) s.plane.normal = unitVector(r, *v, "plane normal");
     if (auto v = r.optional(*plane, "friction"))
       s.plane.friction = r.nonNegative(*v, "plane friction");
   }

@@ -4,11 +4,12 @@ namespace taskframe::task {
 
 Eigen::Matrix3d TaskFrameSpec::rotationAt(const PathPoint& point) const {
   if (!moves_with_path) return R_world_task;
-  // x_T = path tangent (horizontal), z_T = +z_W, y_T = z_T × x_T (docs/control-reference.md,
-  // "Frames").
+  // x_T = path tangent (in the plane), z_T = the plane normal, y_T = z_T × x_T
+  // (docs/control-reference.md, "Frames").
+  const Eigen::Matrix3d& R_wp = T_world_plane.linear();
   Eigen::Matrix3d R;
-  R.col(0) << point.tangent.x(), point.tangent.y(), 0;
-  R.col(2) << 0, 0, 1;
+  R.col(0) = R_wp.col(0) * point.tangent.x() + R_wp.col(1) * point.tangent.y();
+  R.col(2) = R_wp.col(2);
   R.col(1) = R.col(2).cross(R.col(0));
   return R;
 }

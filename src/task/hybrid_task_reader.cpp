@@ -152,7 +152,8 @@ struct WrittenAxis {
   YAML::Node node;
 };
 
-WrittenAxis readAxis(const Reader& r, const YAML::Node& node, const std::string& which) {
+WrittenAxis readAxis(const Reader& r, const YAML::Node& node, const std::string& which,
+                     const Eigen::Vector3d& plane_normal) {
   using S = TaskFrameSpec::AxisSource;
   WrittenAxis a;
   a.node = node;
@@ -170,7 +171,7 @@ WrittenAxis readAxis(const Reader& r, const YAML::Node& node, const std::string&
                                   "-world-x", "-world-y", "-world-z"});
   if (s == "plane-normal") {
     a.source = S::kPlaneNormal;
-    a.v = Eigen::Vector3d::UnitZ();
+    a.v = plane_normal;
   } else if (s == "path-tangent") {
     a.source = S::kPathTangent;
   } else {
@@ -183,10 +184,13 @@ WrittenAxis readAxis(const Reader& r, const YAML::Node& node, const std::string&
 }
 
 TaskFrameSpec readTaskFrame(const Reader& r, const YAML::Node& node,
-                            const std::optional<Path>& path, const ContactModel& contact) {
+                            const std::optional<Path>& path, const ContactModel& contact,
+                            const Eigen::Isometry3d& T_world_plane) {
   using S = TaskFrameSpec::AxisSource;
   r.expectKeys(node, "task_frame", {"origin", "x", "y", "z", "rpy"});
   TaskFrameSpec f;
+  f.T_world_plane = T_world_plane;
+  const Eigen::Vector3d n = T_world_plane.linear().col(2);
   const YAML::Node origin = r.require(node, "origin", "task_frame");
   if (origin.IsSequence()) {
     f.origin = TaskFrameSpec::Origin::kWorldPoint;
@@ -201,7 +205,7 @@ TaskFrameSpec readTaskFrame(const Reader& r, const YAML::Node& node,
   int count = 0;
   for (int i = 0; i < 3; ++i) {
     if (auto n = r.optional(node, names[i])) {
-      ax[i] = readAxis(r, *n, names[i]);
+      ax[i] = readAxis(r, *n, names[i], f.T_world_plane.linear().col(2));
       ++count;
     }
   }
@@ -224,14 +228,15 @@ TaskFrameSpec readTaskFrame(const Reader& r, const YAML::Node& node,
       if (ax[i].source != S::kPathTangent) continue;
       if (i != 0) r.fail(ax[i].node, "path-tangent can only be the task frame's x axis");
       if (!path) r.fail(ax[i].node, "task_frame x: path-tangent needs a path: section");
-      if (ax[2].source == S::kDerived || !(ax[2].v - Eigen::Vector3d::UnitZ()).isZero(1e-9) ||
+      if (ax[2].source == S::kDerived || !(ax[2].v - n).isZero(1e-9) ||
           ax[1].source != S::kDerived) {
         r.fail(ax[i].node,
                "with x: path-tangent give z: plane-normal and leave y out (y = z × x): the frame "
                "turns about the plane normal");
       }
       f.moves_with_path = true;
-      ax[0].v << path->at(0).tangent.x(), path->at(0).tangent.y(), 0;
+      const Eigen::Vector2d t0 = path->at(0).tangent;
+      ax[0].v = T_world_plane.linear().col(0) * t0.x() + T_world_plane.linear().col(1) * t0.y();
     }
     // Orthogonality of the written pairs, handedness when all three are written.
     for (int i = 0; i < 3; ++i) {
@@ -262,8 +267,7 @@ TaskFrameSpec readTaskFrame(const Reader& r, const YAML::Node& node,
       f.R_world_task.col(i) = ax[i].v;
     }
   }
-  if (isPlaneContact(contact.type) &&
-      !(f.R_world_task.col(2) - Eigen::Vector3d::UnitZ()).isZero(1e-9)) {
+  if (isPlaneContact(contact.type) && !(f.R_world_task.col(2) - n).isZero(1e-9)) {
     r.fail(node, "contact '" + std::string(contactName(contact.type)) +
                      "' needs the task frame's z axis on the plane normal (z: plane-normal); "
                      "this frame has z = " +
@@ -846,8 +850,8 @@ HybridTask readHybridTask(const Reader& r) {
     task.contact = readContact(r, *c, task.settings.scene, scene_friction_written);
   }
   if (auto p = r.optional(root, "path")) task.path = readPath(r, *p, task.path_speed);
-  task.task_frame =
-      readTaskFrame(r, r.require(root, "task_frame", "the task"), task.path, task.contact);
+  task.task_frame = readTaskFrame(r, r.require(root, "task_frame", "the task"), task.path,
+                                  task.contact, task.settings.scene.plane.pose());
 
   checkContactScene(r, root, task);
 

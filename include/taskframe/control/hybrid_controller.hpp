@@ -143,6 +143,7 @@ class HybridController {
   GrippedPayload payload_;
   task::ControllerSettings gains_;
   task::TaskFrameSpec task_frame_;
+  Eigen::Isometry3d T_plane_world_;  // the path's plane frame P, inverted
   const task::Path* path_;
   double dt_;
   int last_;

@@ -43,7 +43,8 @@ struct Unreachable {
 };
 std::optional<Unreachable> firstUnreachable(const model::RobotModel& robot,
                                             const LastBodyFrame& frame, const task::Path& path,
-                                            double z, const Eigen::Matrix3d& R_world_frame,
+                                            const Eigen::Isometry3d& T_world_plane,
+                                            const Eigen::Matrix3d& R_world_frame,
                                             const Eigen::VectorXd& q_start, double step = 0.005,
                                             double sigma_min = 0.01);
 

@@ -21,8 +21,23 @@ using Vector6d = Eigen::Matrix<double, 6, 1>;
 /// `scene:` — the world the payload is in.
 struct SceneSettings {
   struct Plane {
-    double height = 0.0;    ///< m, world z of the plane's top face (normal +z_world)
+    double height = 0.0;    ///< m, world z of the plane's point (a horizontal plane's top face)
     double friction = 0.0;  ///< Coulomb coefficient, ≥ 0
+    Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< unit, world: out of the top face
+    Eigen::Vector3d point = Eigen::Vector3d::Zero();    ///< m, world: on the top face
+    /// The plane frame P: origin `point`, z the normal, x the world's x made perpendicular to it
+    /// (its y when the normal is along x). A path's coordinates are P's x and y.
+    Eigen::Isometry3d pose() const {
+      const Eigen::Vector3d z = normal.normalized();
+      Eigen::Vector3d x = Eigen::Vector3d::UnitX() - z.x() * z;
+      if (x.norm() < 1e-6) x = Eigen::Vector3d::UnitY() - z.y() * z;
+      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+      T.linear().col(0) = x.normalized();
+      T.linear().col(2) = z;
+      T.linear().col(1) = z.cross(T.linear().col(0));
+      T.translation() = point;
+      return T;
+    }
   };
   struct Payload {
     enum class Shape {

@@ -38,7 +38,7 @@ struct TaskFrameSpec {
   };
   /// How one axis of T is given.
   enum class AxisSource {
-    kPlaneNormal,  ///< +z of W (the plane's normal)
+    kPlaneNormal,  ///< the plane's normal (z of the plane frame P; +z of W by default)
     kPathTangent,  ///< the path tangent at the point nearest to o_T (moves with the path)
     kVector,       ///< a fixed vector in W (`[x, y, z]`, or `world-x` … `-world-z`)
     kDerived,      ///< not written: completes a right-handed frame from the other two
@@ -51,10 +51,13 @@ struct TaskFrameSpec {
                                             Eigen::Vector3d::UnitZ()};  ///< for kVector, unit
   /// True when an axis is kPathTangent: R_world_task follows the path (ω_T = κ ṡ z_T).
   bool moves_with_path = false;
+  /// The plane frame P (scene.plane's pose): `plane-normal` is its z, a path lies in its x–y.
+  Eigen::Isometry3d T_world_plane = Eigen::Isometry3d::Identity();
   /// R_world_task for a fixed frame, or at s = 0 for a moving one.
   Eigen::Matrix3d R_world_task = Eigen::Matrix3d::Identity();
 
-  /// R_world_task at a path point: for a moving frame x_T = (t, 0), z_T = +z_W, y_T = z × x;
+  /// R_world_task at a path point: for a moving frame x_T = R_WP (t, 0), z_T = the plane
+  /// normal, y_T = z × x;
   /// for a fixed frame the constant rotation. Allocation-free.
   Eigen::Matrix3d rotationAt(const PathPoint& point) const;
 };

@@ -32,7 +32,10 @@ struct btJointFeedback;
 namespace taskframe::sim {
 
 struct CylinderSceneOptions {
-  double plane_height = 0;    ///< m, world z of the plane
+  double plane_height = 0;  ///< m, world z of the plane's point
+  /// The plane's pose: its top face is the x–y plane, its normal z (identity at plane_height: a
+  /// horizontal plane).
+  Eigen::Isometry3d T_world_plane = Eigen::Isometry3d::Identity();
   double plane_friction = 0;  ///< Coulomb coefficient of the plane (Bullet multiplies both)
   double radius = 0.04;       ///< m
   double height = 0.12;       ///< m
@@ -90,6 +93,7 @@ class CylinderScene {
   Eigen::Vector3d basePoint() const;
 
   /// Moves the plane to world height `height` (m), e.g. for the plane-drop fault.
+  /// (Moves it along its normal by height − planeHeight(); for a horizontal plane, to that z.)
   void setPlaneHeight(double height);
   double planeHeight() const { return plane_height_; }
   /// A force (N, world) on the payload's centre during the next step only.

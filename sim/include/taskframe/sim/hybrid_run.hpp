@@ -76,6 +76,8 @@ struct HybridRunResult {
   bool contact_lost = false;
   double contact_lost_at = -1;   ///< s (detected by the controller's sensor estimate)
   double plane_dropped_at = -1;  ///< s
+  int collision_link = -1;       ///< the arm's body that touched the environment (the run stopped)
+  double collision_at = -1;      ///< s
   long dls_steps = 0;
   long saturated_steps = 0;
   std::vector<long> saturated_per_joint;
