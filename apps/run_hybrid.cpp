@@ -107,6 +107,20 @@ void printCoupling(const task::HybridTask& task, const sim::CouplingMatrix& m) {
               m.contact_lost ? ", contact lost in a stepped run" : "", m.met ? "ok" : "FAILED");
 }
 
+/// `faults`: [{type, at, detected_at (null: not detected), response}] (issue 16).
+Json faultsJson(const std::vector<sim::FaultRecord>& records) {
+  Json list = Json(Json::Array{});
+  for (const sim::FaultRecord& r : records) {
+    Json j = Json::object();
+    j["type"] = r.type;
+    j["at"] = r.at;
+    j["detected_at"] = r.detected_at >= 0 ? Json(r.detected_at) : Json();
+    j["response"] = r.response;
+    list.push(j);
+  }
+  return list;
+}
+
 Json hybridSummary(const task::HybridTask& task, const sim::HybridRunResult& run,
                    const sim::HybridEvaluation& ev,
                    const std::optional<sim::CouplingMatrix>& coupling, bool ok) {
@@ -138,6 +152,7 @@ Json hybridSummary(const task::HybridTask& task, const sim::HybridRunResult& run
   contact["loss_detected_at"] = run.contact_lost ? Json(run.contact_lost_at) : Json();
   contact["safe_hold"] = run.contact_lost;
   s["contact"] = contact;
+  s["faults"] = faultsJson(run.faults);
   if (coupling) s["coupling"] = couplingJson(task, *coupling);
   s["real_time_factor"] = run.real_time_factor;
   s["controller_step_us"] = run.controller_step_us;
@@ -224,6 +239,15 @@ void printHybridTable(const task::HybridTask& task, const sim::HybridRunResult& 
       ev.contact_moment_rms);
   if (run.contact_lost)
     std::printf("contact LOST: detected at t = %.3f s, arm in safe hold\n", run.contact_lost_at);
+  for (const sim::FaultRecord& f : run.faults) {
+    if (f.detected_at >= 0) {
+      std::printf("fault %s at t = %.3f s: detected at %.3f s, %s\n", f.type.c_str(), f.at,
+                  f.detected_at, f.response.c_str());
+    } else {
+      std::printf("fault %s at t = %.3f s: not detected, %s\n", f.type.c_str(), f.at,
+                  f.response.c_str());
+    }
+  }
   std::printf("damped least squares active: %ld steps; torque saturation: %ld steps\n",
               run.dls_steps, run.saturated_steps);
   std::printf(
@@ -266,8 +290,8 @@ int runHybridTask(const yaml::Reader& reader, const RunOptions& options) {
       return kExitRunFailed;
     }
   }
-  const bool ok = !run.diverged && run.completed && !run.contact_lost && ev.expectations_ok &&
-                  (!coupling || coupling->met);
+  const bool ok = !run.diverged && run.completed && !run.contact_lost && run.fault_stop.empty() &&
+                  ev.expectations_ok && (!coupling || coupling->met);
   if (!options.json && !options.quiet) {
     printHybridTable(task, run, ev);
     if (coupling) printCoupling(task, *coupling);
@@ -279,7 +303,8 @@ int runHybridTask(const yaml::Reader& reader, const RunOptions& options) {
   }
   if (!ok) {
     std::cerr << "run finished, but "
-              << (run.contact_lost             ? "the contact was lost"
+              << (!run.fault_stop.empty()      ? "the task could not finish: " + run.fault_stop
+                  : run.contact_lost           ? std::string("the contact was lost")
                   : coupling && !coupling->met ? "the coupling matrix is off its bound"
                                                : "an expectation failed")
               << "\n";

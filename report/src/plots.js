@@ -69,6 +69,14 @@ export function summaryEvents(summary) {
   if (Array.isArray(summary.events)) {
     for (const e of summary.events) if (e && typeof e.t === 'number') out.push({ t: e.t, label: e.name || e.kind || 'event' });
   }
+  // Injected faults (hybrid runs): a solid line when injected, a dashed one when detected.
+  if (Array.isArray(summary.faults)) {
+    for (const f of summary.faults) {
+      if (!f || typeof f.at !== 'number') continue;
+      out.push({ t: f.at, label: f.type || 'fault', fault: 'injected' });
+      if (typeof f.detected_at === 'number') out.push({ t: f.detected_at, label: `${f.type} detected: ${f.response}`, fault: 'detected' });
+    }
+  }
   return out;
 }
 
@@ -230,10 +238,17 @@ function renderLog(container, log, summary, file, plots) {
             ctx.lineWidth = devicePixelRatio;
             for (const e of events) {
               const x = u.valToPos(e.t, 'x', true);
+              ctx.strokeStyle = e.fault ? '#8250df' : '#cf222e';
+              ctx.setLineDash(e.fault === 'injected' ? [] : [4 * devicePixelRatio, 3 * devicePixelRatio]);
               ctx.beginPath();
               ctx.moveTo(x, top);
               ctx.lineTo(x, top + height);
               ctx.stroke();
+              if (e.fault === 'injected') {
+                ctx.fillStyle = '#8250df';
+                ctx.font = `${11 * devicePixelRatio}px system-ui, sans-serif`;
+                ctx.fillText(e.label, x + 3 * devicePixelRatio, top + 26 * devicePixelRatio);
+              }
             }
             ctx.restore();
           },

@@ -191,7 +191,8 @@ CylinderScene::CylinderScene(World& world, RobotBody& robot, const CylinderScene
 
 CylinderScene::~CylinderScene() {
   if (hinge_) world_.dynamicsWorld().removeConstraint(hinge_.get());
-  world_.dynamicsWorld().removeMultiBodyConstraint(weld_.get());
+  if (!released_) world_.dynamicsWorld().removeMultiBodyConstraint(weld_.get());
+  for (btRigidBody* b : obstacles_) world_.dynamicsWorld().removeRigidBody(b);
   world_.dynamicsWorld().removeRigidBody(payload_);
   if (plane_) world_.dynamicsWorld().removeRigidBody(plane_);
   if (hole_) world_.dynamicsWorld().removeRigidBody(hole_);
@@ -207,6 +208,8 @@ void CylinderScene::placePayloadAtWeld() {
 }
 
 Eigen::Matrix<double, 6, 1> CylinderScene::weldWrenchTool() const {
+  // Released: nothing hangs on the flange (the removed weld keeps its last impulses).
+  if (released_) return Eigen::Matrix<double, 6, 1>::Zero();
   const double dt = world_.dt();
   const Eigen::Matrix3d R_world_tool = robot_.toolPose().linear();
   const Eigen::Matrix3d R_world_payload = payloadPose().linear();
@@ -324,6 +327,25 @@ void CylinderScene::setPlaneHeight(double height) {
 
 void CylinderScene::pushPayload(const Eigen::Vector3d& f_world) {
   payload_->applyCentralForce(toBt(f_world));
+}
+
+void CylinderScene::releasePayload() {
+  if (released_) return;
+  world_.dynamicsWorld().removeMultiBodyConstraint(weld_.get());
+  released_ = true;
+}
+
+void CylinderScene::addObstacle(const Eigen::Vector3d& center, const Eigen::Vector3d& size) {
+  auto* shape = world_.keep(std::make_unique<btBoxShape>(toBt(Eigen::Vector3d(0.5 * size))));
+  btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape);
+  info.m_startWorldTransform.setIdentity();
+  info.m_startWorldTransform.setOrigin(toBt(center));
+  info.m_friction = options_.plane_friction;
+  info.m_rollingFriction = 0;
+  info.m_spinningFriction = 0;
+  btRigidBody* box = world_.keep(std::make_unique<btRigidBody>(info));
+  world_.addRigidBody(box, kGroupEnvironment, kGroupPayload | kGroupRobot | kGroupTool);
+  obstacles_.push_back(box);
 }
 
 }  // namespace taskframe::sim

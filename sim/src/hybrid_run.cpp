@@ -14,6 +14,7 @@
 #include "taskframe/kinematics/forward_kinematics.hpp"
 #include "taskframe/model/payload.hpp"
 #include "taskframe/sim/cylinder_scene.hpp"
+#include "taskframe/sim/fault_injector.hpp"
 #include "taskframe/sim/moving_average.hpp"
 #include "taskframe/sim/replay_recorder.hpp"
 #include "taskframe/sim/robot_body.hpp"
@@ -245,6 +246,17 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   control::HybridController controller(task.robot, options.T_world_base, model_payload,
                                        settings.controller, task.task_frame, path, dt);
   control::HybridPhases phases(task, dt);
+  // Faults (issue 16): injected between plant and controller, detected on the controller's side.
+  FaultInjector injector(task.faults, task.robot.dof(), dt);
+  PlantFaults plant_faults(task.faults, dt);
+  control::FaultMonitorOptions monitor_options = faultMonitorOptions(
+      task.faults, settings.sensor.noise_force_sd > 0 || settings.sensor.noise_torque_sd > 0);
+  if (options.watchdog_step_time >= 0)
+    monitor_options.watchdog.step_time = options.watchdog_step_time;
+  if (options.watchdog_joint_speed >= 0)
+    monitor_options.watchdog.joint_speed = options.watchdog_joint_speed;
+  control::FaultMonitor monitor(monitor_options, dt);
+  const HybridDisturbances disturbances = withTaskFaults(options.disturbances, task.faults);
 
   // The log.
   HybridLog& log = result.log;
@@ -338,21 +350,24 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
     robot.jointVelocities(qd);
     const Eigen::Matrix<double, 6, 1>& reading = sensor.read(scene.weldWrenchTool());
     if (options.stop_time >= 0 && t >= options.stop_time - 0.5 * dt) break;
-    const HybridDisturbances& d = options.disturbances;
+    const FaultInjector::Seen& seen = injector.apply(t, q, qd, reading);
+    const Eigen::Matrix<double, 6, 1>& reading_used = monitor.sensor(t, seen.reading);
+    const HybridDisturbances& d = disturbances;
     if (d.step_axis >= 0 && t >= d.step_time - 0.5 * dt) {
       phases.setReferenceOffset(d.step_axis, d.step_delta);
     }
     const control::AxisCommand& command = phases.update(t, controller);
     if (phases.finished()) break;
     if (phases.holding()) {
-      if (!result.contact_lost) {
-        result.contact_lost = true;
+      if (hold_until < 0) {
+        result.contact_lost = phases.contactLostAt() >= 0;  // else a fault's hold
         result.contact_lost_at = phases.contactLostAt();
         hold_until = t + kHoldShowTime;
       }
       if (t >= hold_until) break;
     }
-    const Eigen::Matrix<double, 6, 1>& tau6 = controller.step(q, qd, reading, command);
+    const Eigen::Matrix<double, 6, 1>& tau6 =
+        controller.step(seen.q, seen.qd, reading_used, command);
     const control::ControllerState& cs = controller.state();
     if (!cs.finite || !q.allFinite() || !qd.allFinite()) {
       result.diverged = true;
@@ -372,6 +387,9 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
     }
     if (saturated) ++result.saturated_steps;
     const double t1 = cpuMicroseconds();
+    monitor.afterStep(t, command, cs, seen.qd, (t1 - t0) * 1e-6);
+    if (monitor.holdRequested()) phases.requestHold();
+    plant_faults.apply(t, scene);
     // The plant's unmodelled viscous joint friction (scene.joint_friction): after the motor's
     // saturation, it is the joint's, not the motor's.
     const Eigen::VectorXd& friction = settings.scene.joint_friction;
@@ -477,6 +495,7 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   result.completed =
       !result.diverged && (phases.finished() || result.contact_lost || step >= max_steps);
   result.dls_steps = controller.dlsSteps();
+  result.faults = faultRecords(task.faults, monitor, result.contact_lost_at, result.fault_stop);
   result.wall_time = std::chrono::duration<double>(loop_end - loop_start).count();
   result.real_time_factor = result.wall_time > 0 ? result.sim_time / result.wall_time : 0;
   if (step > 0) {

@@ -209,7 +209,8 @@ void HybridController::reset(const Eigen::VectorXd& q, const Eigen::VectorXd& qd
   const Matrix6d lambda_world = J_Minv_Jt.inverse();
   const Matrix6d A = spatial::rotate6(state_.T_world_task.linear());
   lambda0_ = (A.transpose() * lambda_world * A).diagonal();
-  (void)sensor;
+  sensor_last_finite_ = sensor.allFinite() ? sensor : Vector6d::Zero();
+  tau_last_finite_ = n_.allFinite() ? n_ : Vector6d::Zero();  // gravity and bias: hold still
 }
 
 void HybridController::restartTargets() {
@@ -231,7 +232,11 @@ void HybridController::endTare() {
 }
 
 const Vector6d& HybridController::step(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                                       const Vector6d& sensor, const AxisCommand& command) {
+                                       const Vector6d& sensor_in, const AxisCommand& command) {
+  // A non-finite reading never reaches the estimate: the last finite one stands in for it (the
+  // runner's FaultMonitor detects and reports it; this guard keeps τ finite on its own).
+  if (sensor_in.allFinite()) sensor_last_finite_ = sensor_in;
+  const Vector6d& sensor = sensor_last_finite_;
   kinematics(q, qd);
   const Eigen::Matrix3d R_wt = state_.T_world_task.linear();
   const Matrix6d A = spatial::rotate6(R_wt);
@@ -407,6 +412,12 @@ const Vector6d& HybridController::step(const Eigen::VectorXd& q, const Eigen::Ve
   }
   state_.saturated = saturated;
   state_.finite = tau_.allFinite() && state_.wrench_task.allFinite();
+  // Never a non-finite command (a non-finite q or q̇): the last finite one, and the runner stops.
+  if (tau_.allFinite()) {
+    tau_last_finite_ = tau_;
+  } else {
+    tau_ = tau_last_finite_;
+  }
   return tau_;
 }
 

@@ -87,16 +87,11 @@ const AxisCommand& HybridPhases::update(double t, HybridController& controller) 
       const bool low = std::abs(s.wrench_task[2]) < loss_.fraction * std::abs(ref);
       low_force_steps_ = low ? low_force_steps_ + 1 : 0;
       if (low_force_steps_ >= loss_.steps) {
-        holding_ = true;
         lost_at_ = t;
-        timeline_.back().end = t;
-        timeline_.push_back({hold_name_, t, t});
-        if (isTare(phase.name)) controller.endTare();
-        controller.restartTargets();
-        command_ = AxisCommand{};
-        return command_;
+        return enterHold(t, controller);
       }
     }
+    if (hold_requested_) return enterHold(t, controller);
     if (holds(phase.until, tp, s)) enter(index_ + 1, t, controller);
   }
   if (finished_ || holding_) {
@@ -143,6 +138,16 @@ const AxisCommand& HybridPhases::update(double t, HybridController& controller) 
       command_.accel_ref[0] = 0;
     }
   }
+  return command_;
+}
+
+const AxisCommand& HybridPhases::enterHold(double t, HybridController& controller) {
+  holding_ = true;
+  timeline_.back().end = t;
+  timeline_.push_back({hold_name_, t, t});
+  if (isTare(task_.phases[index_].name)) controller.endTare();
+  controller.restartTargets();
+  command_ = AxisCommand{};
   return command_;
 }
 

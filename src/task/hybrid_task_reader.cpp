@@ -13,6 +13,7 @@
 
 #include "base_support.hpp"
 #include "coupling_reader.hpp"
+#include "fault_reader.hpp"
 #include "hybrid_settings_reader.hpp"
 #include "number_text.hpp"
 #include "taskframe/model/robot_reader.hpp"
@@ -814,8 +815,9 @@ void checkContactScene(const Reader& r, const YAML::Node& root, const HybridTask
 
 HybridTask readHybridTask(const Reader& r) {
   const YAML::Node root = r.root();
-  std::vector<std::string> keys = {"kind", "name",        "robot",  "task_frame", "contact",
-                                   "path", "constraints", "phases", "expect",     "coupling"};
+  std::vector<std::string> keys = {"kind",    "name",     "robot",       "task_frame",
+                                   "contact", "path",     "constraints", "phases",
+                                   "expect",  "coupling", "faults"};
   for (const char* s : kHybridSettingsSections) keys.emplace_back(s);
   r.expectKeys(root, "a hybrid task", keys);
   const YAML::Node kind = r.require(root, "kind", "the task");
@@ -906,6 +908,7 @@ HybridTask readHybridTask(const Reader& r) {
   }
   if (auto e = r.optional(root, "expect")) task.expect = readExpect(r, *e, task.phases);
   if (auto c = r.optional(root, "coupling")) task.coupling = readCouplingRequest(r, *c, task);
+  task.faults = readFaults(r, root);
   return task;
 }
 

@@ -114,7 +114,9 @@ class HybridController {
   bool taring() const { return taring_; }
   const Vector6d& sensorBias() const { return bias_sensor_; }
 
-  /// One control step at the sampled state. Returns τ (N·m). Allocation-free, never throws.
+  /// One control step at the sampled state. Returns τ (N·m), always finite: a non-finite
+  /// reading is replaced by the last finite one, a non-finite τ (from a non-finite q or q̇) by
+  /// the last finite τ, with state().finite false. Allocation-free, never throws.
   const Vector6d& step(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Vector6d& sensor,
                        const AxisCommand& command);
 
@@ -166,6 +168,8 @@ class HybridController {
   Vector6d integral_motion_world_ = Vector6d::Zero();  // ∫ A S_v e_T dt, W axes (m·s, rad·s)
   Vector6d tau_max_ = Vector6d::Zero();                // N·m, 0 = unlimited
   Vector6d wrench_filtered_ = Vector6d::Zero();
+  Vector6d sensor_last_finite_ = Vector6d::Zero();  // the last finite reading (tool axes)
+  Vector6d tau_last_finite_ = Vector6d::Zero();     // the last finite command (N·m)
   Eigen::Vector3d disturbance_force_world_ = Eigen::Vector3d::Zero();  // its own low-pass, W
   bool filter_primed_ = false;
   Vector6d bias_sensor_ = Vector6d::Zero();

@@ -55,12 +55,17 @@ class HybridPhases {
   /// Adds `delta` to the reference of `axis` (0..5, x y z rx ry rz of T) in every phase in
   /// contact from now on (the decoupling tests' reference steps).
   void setReferenceOffset(int axis, double delta) { offset_[axis] = delta; }
+  /// Asks for the safe hold of a contact loss at the next update (a fault detected outside the
+  /// sequencer: FaultMonitor). contactLostAt() stays < 0. Ignored once finished or holding.
+  void requestHold() { hold_requested_ = true; }
   /// Ends the timeline at time t (call once when the run stops).
   void close(double t);
 
  private:
   void enter(int index, double t, HybridController& controller);
   bool holds(const task::Condition& c, double tp, const ControllerState& state) const;
+  /// The safe hold: every axis motion-controlled at rest at the measured pose.
+  const AxisCommand& enterHold(double t, HybridController& controller);
 
   const task::HybridTask& task_;
   double dt_;
@@ -69,6 +74,7 @@ class HybridPhases {
   double phase_start_ = 0;
   bool finished_ = false;
   bool holding_ = false;
+  bool hold_requested_ = false;
   double lost_at_ = -1;
   int low_force_steps_ = 0;
   double s_start_ = 0;

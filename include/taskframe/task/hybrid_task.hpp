@@ -21,6 +21,7 @@
 #include "taskframe/task/axes.hpp"
 #include "taskframe/task/contact_model.hpp"
 #include "taskframe/task/coupling_request.hpp"
+#include "taskframe/task/faults.hpp"
 #include "taskframe/task/hybrid_settings.hpp"
 #include "taskframe/task/path.hpp"
 #include "taskframe/task/reference.hpp"
@@ -157,6 +158,8 @@ struct HybridTask {
   std::vector<Expectation> expect;
   /// `coupling:` — measure the coupling matrix (decoupling test 4) after the run; absent: not.
   std::optional<CouplingRequest> coupling;
+  /// `faults:` — faults injected into the run (issue 16), in file order; empty: none.
+  std::vector<FaultSpec> faults;
   /// Sum of the phases' nominal durations (s); 0 when any is unknown.
   double nominal_duration = 0;
 };

@@ -18,6 +18,7 @@
 #include <Eigen/Geometry>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "taskframe/sim/contact_wrench.hpp"
 #include "taskframe/sim/robot_body.hpp"
@@ -95,6 +96,14 @@ class CylinderScene {
   /// A force (N, world) on the payload's centre during the next step only.
   void pushPayload(const Eigen::Vector3d& f_world);
 
+  /// The grasp lets go (the payload-slip fault): the weld leaves the world and the wrist
+  /// sensor reads zero from then on; the payload is a free body on the plane.
+  void releasePayload();
+  bool payloadReleased() const { return released_; }
+  /// A static box appears (the obstacle fault): centre `center` (world, m), edge lengths
+  /// `size` (m), world axes. It collides with the payload and the arm.
+  void addObstacle(const Eigen::Vector3d& center, const Eigen::Vector3d& size);
+
   const CylinderSceneOptions& options() const { return options_; }
   btRigidBody* payloadBody() { return payload_; }
 
@@ -109,6 +118,8 @@ class CylinderScene {
   std::unique_ptr<btHingeConstraint> hinge_;
   std::unique_ptr<btJointFeedback> hinge_feedback_;
   std::unique_ptr<btMultiBodyFixedConstraint> weld_;
+  bool released_ = false;
+  std::vector<btRigidBody*> obstacles_;
   Eigen::Isometry3d T_lastcom_tool_;
 
   ContactWrench hingeReaction(const Eigen::Vector3d& p_world_o) const;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "taskframe/control/hybrid_phases.hpp"
+#include "taskframe/sim/fault_record.hpp"
 #include "taskframe/task/hybrid_task.hpp"
 
 namespace taskframe::sim {
@@ -40,6 +41,10 @@ struct HybridRunOptions {
   double stop_time = -1;
   /// Joint seed for the start pose (empty: a tool-down seed for six-joint arms).
   Eigen::VectorXd q_seed;
+  /// The watchdog's limits (control::WatchdogOptions; < 0: its defaults): s of thread CPU time
+  /// per control step, and |q̇_j| in rad/s (m/s).
+  double watchdog_step_time = -1;
+  double watchdog_joint_speed = -1;
 };
 
 /// A column-oriented table kept in memory during the run and written as CSV at the end.
@@ -92,6 +97,10 @@ struct HybridRunResult {
   Eigen::VectorXd q_start;
   HybridLog log;
   int phase_column = -1;
+  /// The task's faults and what became of them, then detections no injected fault explains.
+  std::vector<FaultRecord> faults;
+  /// Names the fault that stopped the task (safe hold or stop of the path); empty: none did.
+  std::string fault_stop;
 };
 
 /// Runs the task. Never throws for a run that fails; bad tasks are rejected by the reader.
