@@ -46,5 +46,5 @@ expect:
   path_error: {max: 0.0005, phase: slide, settle: 0.3}
 faults:
   - {type: delay, at: 0, cycles: 2}
-  - {type: encoder-noise, at: 0, sd: 1e-5}
+  - {type: encoder-noise, at: 0, sd: 1.0e-5}  # 1.0e-5: YAML 1.1 tools read 1e-5 as text
   - {type: sensor-dropout, at: 5.0, duration: 0.02}

@@ -367,8 +367,9 @@ TEST_CASE("sensor-nan for 0.2 s: held for 50 ms, then the safe hold; torques sta
   REQUIRE(r);
   CHECK(r->detected_at == Approx(t_f).margin(0.5 * kDt));
   CHECK(r->response == "safe-hold");
-  // The hold is asked after 50 ms of bad readings and starts at the next control step.
-  CHECK(holdStart(run) == Approx(t_f + 0.050 + 2 * kDt).margin(1.5 * kDt));
+  // Bad from t_f: the 51st bad cycle (t_f + 50 dt) is past 50 ms and asks for the hold, which
+  // starts at the next control step.
+  CHECK(holdStart(run) == Approx(t_f + 51 * kDt).margin(0.5 * kDt));
   CHECK(run.fault_stop.find("sensor-nan") != std::string::npos);
   const double t_end = run.sim_time;
   CHECK(maxAbs(run.log, "v_x", t_end - 0.05, t_end) <= 1e-3);  // at rest
@@ -397,8 +398,8 @@ TEST_CASE("sensor-dropout beyond 50 ms: the safe hold") {
   const sim::FaultRecord* r = record(run, "sensor-dropout");
   REQUIRE(r);
   CHECK(r->response == "safe-hold");
-  // Stale from t_f + 2 ms, bad for 50 ms more, the hold one step later.
-  CHECK(holdStart(run) == Approx(t_f + 0.002 + 0.050 + 2 * kDt).margin(1.5 * kDt));
+  // Stale from t_f + 2 dt, then as sensor-nan: the hold at t_f + 2 dt + 51 dt.
+  CHECK(holdStart(run) == Approx(t_f + 53 * kDt).margin(0.5 * kDt));
 }
 
 TEST_CASE("sensor-spike: one cycle of 40 N is ridden through, not detected") {
@@ -429,7 +430,7 @@ TEST_CASE("sensor-saturation: a reading at the range is detected at once, then t
   REQUIRE(r);
   CHECK(r->detected_at == Approx(t_f).margin(0.5 * kDt));
   CHECK(r->response == "safe-hold");
-  CHECK(holdStart(run) == Approx(t_f + 0.050 + 2 * kDt).margin(1.5 * kDt));
+  CHECK(holdStart(run) == Approx(t_f + 51 * kDt).margin(0.5 * kDt));  // as sensor-nan
   CHECK(torquesFinite(run));
 }
 

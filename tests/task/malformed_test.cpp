@@ -75,8 +75,8 @@ TEST_CASE("Malformed hybrid tasks give the exact message at LINE:COL") {
       {"unknown top-level key",
        {{11, "gains: {kp: 1}"}},
        "11:1: error: unknown key 'gains' in a hybrid task (allowed: kind, name, robot, "
-       "task_frame, contact, path, constraints, phases, expect, coupling, scene, controller, "
-       "sensor, sim)",
+       "task_frame, contact, path, constraints, phases, expect, coupling, faults, scene, "
+       "controller, sensor, sim)",
        "gains"},
       {"missing axis (natural), no contact model",
        {{5, ""}, {8, "  natural: {f_x: 0, f_y: 0, v_z: 0, w_x: 0, w_y: 0}"}},
