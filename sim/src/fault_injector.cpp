@@ -127,8 +127,9 @@ HybridDisturbances withTaskFaults(const HybridDisturbances& base,
 }
 
 control::FaultMonitorOptions faultMonitorOptions(const std::vector<task::FaultSpec>& faults,
-                                                 bool sensor_has_noise) {
+                                                 bool sensor_has_noise, double friction) {
   control::FaultMonitorOptions o;
+  o.contact.friction = friction;
   for (const task::FaultSpec& f : faults) {
     if (f.type != Type::kSensorSaturation) continue;
     o.sensor.limit = f.limit;

@@ -250,7 +250,8 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   FaultInjector injector(task.faults, task.robot.dof(), dt);
   PlantFaults plant_faults(task.faults, dt);
   control::FaultMonitorOptions monitor_options = faultMonitorOptions(
-      task.faults, settings.sensor.noise_force_sd > 0 || settings.sensor.noise_torque_sd > 0);
+      task.faults, settings.sensor.noise_force_sd > 0 || settings.sensor.noise_torque_sd > 0,
+      std::max(task.contact.friction, settings.scene.plane.friction));
   if (options.watchdog_step_time >= 0)
     monitor_options.watchdog.step_time = options.watchdog_step_time;
   if (options.watchdog_joint_speed >= 0)

@@ -63,6 +63,11 @@ const Vector6d& SensorMonitor::check(const Vector6d& reading, bool range) {
 void ContactMonitor::check(const AxisCommand& command, const ControllerState& state) {
   bool slip = false, obstacle = false;
   if (command.in_contact) {
+    double normal = 0;  // N, the largest force on a force-controlled translational axis
+    for (int i = 0; i < 3; ++i)
+      if (command.force[i]) normal = std::max(normal, std::abs(state.wrench_task[i]));
+    // Coulomb friction |f_t| ≤ μ |f_n| (the contact's own law) is not an obstacle.
+    const double obstacle_limit = options_.obstacle_force + options_.friction * normal;
     for (int i = 0; i < 3; ++i) {
       const double f = std::abs(state.wrench_task[i]);
       if (command.force[i]) {
@@ -73,7 +78,7 @@ void ContactMonitor::check(const AxisCommand& command, const ControllerState& st
                (std::abs(state.twist_task[i]) > options_.slip_speed && f >= f_min && f_min > 0);
       } else {
         // A motion axis: its natural constraint is f_i = 0, so a force is something in the way.
-        obstacle = obstacle || f > options_.obstacle_force;
+        obstacle = obstacle || f > obstacle_limit;
       }
     }
   }

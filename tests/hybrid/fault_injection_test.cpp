@@ -295,6 +295,28 @@ TEST_CASE("monitor: NaN and saturated readings at once, a stale sensor after 3 r
   }
 }
 
+TEST_CASE("monitor: a force on a motion axis beyond friction + 3 N for 5 steps is an obstacle") {
+  control::ContactMonitorOptions o;
+  o.friction = 0.3;  // tasks/wipe_circle.yaml's table
+  control::AxisCommand command;
+  command.in_contact = true;
+  command.force[2] = true;
+  command.wrench_ref[2] = -15;
+  control::ControllerState state;
+  state.wrench_task[2] = -15;
+  state.wrench_task[0] = 0.3 * 15 + 2.9;  // Coulomb friction μ |f_n| and 2.9 N more
+  control::ContactMonitor friction_only(o);
+  for (int k = 0; k < 20; ++k) friction_only.check(command, state);
+  CHECK_FALSE(friction_only.obstacle());
+  state.wrench_task[0] = 0.3 * 15 + 3.1;
+  control::ContactMonitor blocked(o);
+  for (int k = 0; k < 4; ++k) blocked.check(command, state);
+  CHECK_FALSE(blocked.obstacle());
+  blocked.check(command, state);
+  CHECK(blocked.obstacle());  // the fifth step
+  CHECK_FALSE(blocked.slip());
+}
+
 TEST_CASE("controller: a NaN reading or a NaN joint state never yields a non-finite torque") {
   const task::HybridTask task = shortTaskWithFaults("[]");
   control::HybridController c(task.robot, Eigen::Isometry3d::Identity(),

@@ -7,8 +7,9 @@
 /// - SensorMonitor: non-finite and out-of-range (saturated) readings at once, a stale sensor
 ///   (identical packets) after `stale_cycles`; hands the controller the last good reading.
 /// - ContactMonitor: a payload slip (motion on a force-controlled translational axis while the
-///   estimated force there has not vanished) and an obstacle (a force beyond a threshold on a
-///   motion axis whose natural constraint is a zero force), each for `steps` cycles.
+///   estimated force there has not vanished) and an obstacle (a force beyond the contact's
+///   friction and a threshold on a motion axis whose natural constraint is a zero force), each
+///   for `steps` cycles.
 /// - Watchdog: the controller's step time (thread CPU time) over a budget for `overruns`
 ///   consecutive steps, and any |q̇_j| beyond a joint-speed limit.
 ///
@@ -78,8 +79,12 @@ struct ContactMonitorOptions {
   /// Fraction of |F_d,i| the estimated force must keep for a motion to count as a slip (below
   /// it, the contact itself is lost: HybridPhases' ContactLossRule).
   double slip_force_fraction = 0.3;
-  /// N: |f̂_i| on a motion-controlled translational axis whose natural constraint is f_i = 0.
+  /// N: |f̂_i| on a motion-controlled translational axis whose natural constraint is f_i = 0,
+  /// beyond the contact's friction.
   double obstacle_force = 3.0;
+  /// Coulomb coefficient of the contact: up to μ |f̂_n| on a motion axis is friction, where f̂_n
+  /// is the largest force on a force-controlled translational axis (the normal force).
+  double friction = 0;
   int steps = 5;  ///< consecutive control steps
 };
 

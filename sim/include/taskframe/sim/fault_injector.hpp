@@ -78,9 +78,9 @@ HybridDisturbances withTaskFaults(const HybridDisturbances& base,
 
 /// The FaultMonitor's options for a run of a task whose faults are `faults`: the sensor's range
 /// from a sensor-saturation fault, staleness checks only for a noisy sensor (a noise-free one
-/// may repeat itself at rest).
+/// may repeat itself at rest), the contact's Coulomb coefficient `friction`.
 control::FaultMonitorOptions faultMonitorOptions(const std::vector<task::FaultSpec>& faults,
-                                                 bool sensor_has_noise);
+                                                 bool sensor_has_noise, double friction);
 
 /// The records of a finished run: each injected fault matched with the monitor's first detection
 /// of its kind at or after its time (plane-drop with the contact loss at `contact_lost_at`, s,
