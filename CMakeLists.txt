@@ -44,6 +44,9 @@ find_package(PkgConfig REQUIRED)
 # Debian's bullet-float64 module links the double-precision libraries and defines
 # BT_USE_DOUBLE_PRECISION (a plain find_package(Bullet) would give single precision).
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+# URDF robots: Debian's urdfdom (liburdfdom-dev), its XML parser TinyXML (for line numbers) and
+# console_bridge (urdfdom's error messages), all through pkg-config.
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom tinyxml console_bridge)
 
 # The libraries are shared and versioned (the installed package, cmake/install.cmake). Calls
 # inside a library bind locally (-fno-semantic-interposition), as they would in a static one.
@@ -62,7 +65,8 @@ target_include_directories(taskframe_core
          $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE src)
-target_link_libraries(taskframe_core PUBLIC Eigen3::Eigen PRIVATE yaml-cpp Boost::headers)
+target_link_libraries(taskframe_core PUBLIC Eigen3::Eigen
+                                     PRIVATE yaml-cpp Boost::headers PkgConfig::URDFDOM)
 if(TASKFRAME_FUZZ)
   add_subdirectory(fuzz)
   return()  # the fuzz build is the library and its fuzz targets only

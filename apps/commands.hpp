@@ -6,6 +6,8 @@
 #include <string>
 
 #include "json.hpp"
+#include "taskframe/model/robot_model.hpp"
+#include "taskframe/model/urdf_reader.hpp"
 #include "taskframe/yaml/reader.hpp"
 
 namespace taskframe::app {
@@ -54,15 +56,19 @@ const TaskKind& findKind(const yaml::Reader& reader);
 int exitCodeOf(const std::function<int()>& body);
 
 int runCommand(const RunOptions& options);
-int checkCommand(const std::filesystem::path& file);
-int dynamicsCommand(const std::filesystem::path& robot, const std::string& q, const std::string& qd,
-                    bool json);
+/// Reads the command line's ROBOT: a YAML robot, or a URDF with the chain from --base to --tool
+/// (which a YAML robot refuses: a SpecError naming the option).
+model::RobotModel readRobotArgument(const std::filesystem::path& robot,
+                                    const model::UrdfChain& chain);
+int checkCommand(const std::filesystem::path& file, const model::UrdfChain& chain);
+int dynamicsCommand(const std::filesystem::path& robot, const model::UrdfChain& chain,
+                    const std::string& q, const std::string& qd, bool json);
 /// How `taskframe dynamics --symbolic` prints: readable text, JSON (infix strings) or LaTeX.
 enum class SymbolicFormat { kText, kJson, kLatex };
 /// `taskframe dynamics ROBOT --symbolic [--json | --latex] [--parameters symbolic]`
 /// (apps/dynamics_symbolic.cpp).
-int symbolicDynamicsCommand(const std::filesystem::path& robot, SymbolicFormat format,
-                            bool symbolic_parameters);
+int symbolicDynamicsCommand(const std::filesystem::path& robot, const model::UrdfChain& chain,
+                            SymbolicFormat format, bool symbolic_parameters);
 /// `taskframe schema [KIND] [--out DIR]` (apps/schema_command.cpp).
 int schemaCommand(const std::string& kind, const std::filesystem::path& out_dir);
 

@@ -44,9 +44,19 @@ Eigen::VectorXd parseVector(const std::string& text, const std::string& option, 
 
 }  // namespace
 
-int dynamicsCommand(const std::filesystem::path& robot_file, const std::string& q_text,
-                    const std::string& qd_text, bool json) {
-  const model::RobotModel robot = model::readRobot(robot_file);
+model::RobotModel readRobotArgument(const std::filesystem::path& robot_file,
+                                    const model::UrdfChain& chain) {
+  if (model::isUrdfFile(robot_file)) return model::readUrdf(robot_file, chain);
+  if (!chain.base.empty() || !chain.tool.empty()) {
+    throw yaml::SpecError({chain.base.empty() ? "--tool" : "--base", 0, 0},
+                          "only a URDF robot (.urdf) has a choice of base and tool links");
+  }
+  return model::readRobot(robot_file);
+}
+
+int dynamicsCommand(const std::filesystem::path& robot_file, const model::UrdfChain& chain,
+                    const std::string& q_text, const std::string& qd_text, bool json) {
+  const model::RobotModel robot = readRobotArgument(robot_file, chain);
   const Eigen::VectorXd q = parseVector(q_text, "--q", robot.dof());
   const Eigen::VectorXd qd = qd_text.empty() ? Eigen::VectorXd::Zero(robot.dof())
                                              : parseVector(qd_text, "--qd", robot.dof());

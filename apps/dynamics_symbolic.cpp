@@ -145,9 +145,9 @@ void printText(const model::RobotModel& robot, const ClosedForms& f, bool symbol
 
 }  // namespace
 
-int symbolicDynamicsCommand(const std::filesystem::path& robot_file, SymbolicFormat format,
-                            bool symbolic_parameters) {
-  const model::RobotModel robot = model::readRobot(robot_file);
+int symbolicDynamicsCommand(const std::filesystem::path& robot_file, const model::UrdfChain& chain,
+                            SymbolicFormat format, bool symbolic_parameters) {
+  const model::RobotModel robot = readRobotArgument(robot_file, chain);
   ClosedForms f;
   f.vars = symbolic::jointVariables(robot);
   f.parameters =

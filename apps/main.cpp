@@ -16,7 +16,10 @@ int main(int argc, char** argv) {
   std::string file;
   auto* check =
       app.add_subcommand("check", "validate a task or robot file and print what it derives");
-  check->add_option("FILE", file, "task or robot YAML file")->required();
+  check->add_option("FILE", file, "task or robot file (YAML, or a robot's .urdf)")->required();
+  std::string base_link, tool_link;
+  check->add_option("--base", base_link, "with a .urdf: the base link (default: the root)");
+  check->add_option("--tool", tool_link, "with a .urdf: the tool link (default: the single leaf)");
 
   RunOptions run_options;
   std::string out_dir;
@@ -41,7 +44,10 @@ int main(int argc, char** argv) {
   std::string q, qd, parameters = "numeric";
   bool json = false, symbolic = false, latex = false;
   auto* dynamics = app.add_subcommand("dynamics", "M(q), c(q, qd), g(q) of a robot");
-  dynamics->add_option("ROBOT", file, "robot YAML file")->required();
+  dynamics->add_option("ROBOT", file, "robot file (YAML or .urdf)")->required();
+  dynamics->add_option("--base", base_link, "with a .urdf: the base link (default: the root)");
+  dynamics->add_option("--tool", tool_link,
+                       "with a .urdf: the tool link (default: the single leaf)");
   auto* q_option = dynamics->add_option("--q", q, "joint positions, comma-separated");
   auto* qd_option =
       dynamics->add_option("--qd", qd, "joint velocities, comma-separated (default 0)");
@@ -94,7 +100,7 @@ int main(int argc, char** argv) {
   }
 
   return exitCodeOf([&] {
-    if (*check) return checkCommand(file);
+    if (*check) return checkCommand(file, {base_link, tool_link});
     if (*run) {
       run_options.file = file;
       run_options.out_dir = out_dir;
@@ -103,9 +109,10 @@ int main(int argc, char** argv) {
     if (*dynamics && symbolic) {
       const auto format =
           json ? SymbolicFormat::kJson : (latex ? SymbolicFormat::kLatex : SymbolicFormat::kText);
-      return symbolicDynamicsCommand(file, format, parameters == "symbolic");
+      return symbolicDynamicsCommand(file, {base_link, tool_link}, format,
+                                     parameters == "symbolic");
     }
-    if (*dynamics) return dynamicsCommand(file, q, qd, json);
+    if (*dynamics) return dynamicsCommand(file, {base_link, tool_link}, q, qd, json);
     if (*schema) return schemaCommand(schema_kind, schema_out);
     if (*report) return reportCommand(report_dir);
     if (*collect) return collectCommand(collect_dir);

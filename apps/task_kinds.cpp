@@ -1,5 +1,6 @@
 // `taskframe run` and `taskframe check` dispatch on a task file's `kind:`; each kind registers
 // its runner and checker here.
+#include <cmath>
 #include <iostream>
 
 #include "commands.hpp"
@@ -63,21 +64,52 @@ int runCommand(const RunOptions& options) {
   return runWithReport(reader, options, findKind(reader).run);
 }
 
-int checkCommand(const std::filesystem::path& file) {
+namespace {
+
+/// `taskframe check ROBOT`: the chain, one line per joint (type, axis, limits, mass).
+int printRobot(const std::filesystem::path& file, const model::RobotModel& robot) {
+  std::cout << file.string() << ": robot '" << robot.name << "', " << robot.dof() << " joints, "
+            << (robot.usesJointCoordinates() ? "joint" : "absolute") << " coordinates: ok\n";
+  if (!robot.base_link.empty()) {
+    std::cout << "  chain: " << robot.base_link;
+    for (const model::Body& b : robot.bodies) std::cout << " -> " << b.name;
+    if (robot.tool_link != robot.bodies.back().name) std::cout << " -> " << robot.tool_link;
+    std::cout << " (tool)\n";
+  }
+  const Eigen::IOFormat vector(6, Eigen::DontAlignCols, ", ", ", ", "", "", "[", "]");
+  std::cout << "  gravity " << robot.gravity.transpose().format(vector)
+            << " m/s² in the base frame\n";
+  for (const model::Body& b : robot.bodies) {
+    const bool revolute = b.type == model::JointType::kRevolute;
+    std::cout << "  " << b.name << ": ";
+    if (!b.joint_name.empty()) std::cout << "joint '" << b.joint_name << "', ";
+    std::cout << (revolute ? "revolute" : "prismatic") << ", axis "
+              << b.axis.transpose().format(vector) << ", mass " << b.inertial.mass << " kg";
+    if (b.merged_links.size() > 1) {
+      std::cout << " (links";
+      for (const std::string& l : b.merged_links) std::cout << " " << l;
+      std::cout << ")";
+    }
+    const char* unit = revolute ? " rad" : " m";
+    if (std::isfinite(b.q_min) || std::isfinite(b.q_max)) {
+      std::cout << ", q in [" << b.q_min << ", " << b.q_max << "]" << unit;
+    }
+    if (b.qd_max > 0) std::cout << ", |qd| <= " << b.qd_max << unit << "/s";
+    if (b.tau_max > 0) std::cout << ", |tau| <= " << b.tau_max << (revolute ? " N·m" : " N");
+    std::cout << "\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+int checkCommand(const std::filesystem::path& file, const model::UrdfChain& chain) {
+  if (model::isUrdfFile(file)) return printRobot(file, readRobotArgument(file, chain));
+  if (!chain.base.empty() || !chain.tool.empty()) (void)readRobotArgument(file, chain);  // refused
   const yaml::Reader reader = yaml::Reader::load(file);
   if (!reader.root().IsMap() || !reader.root()["kind"]) {
     // Not a task: a robot file.
-    const model::RobotModel robot = model::readRobot(reader, reader.root());
-    std::cout << file.string() << ": robot '" << robot.name << "', " << robot.dof() << " joints, "
-              << (robot.usesJointCoordinates() ? "joint" : "absolute") << " coordinates: ok\n";
-    for (const model::Body& b : robot.bodies) {
-      std::cout << "  " << b.name << ": "
-                << (b.type == model::JointType::kRevolute ? "revolute" : "prismatic") << ", mass "
-                << b.inertial.mass << " kg";
-      if (b.tau_max > 0) std::cout << ", limit " << b.tau_max;
-      std::cout << "\n";
-    }
-    return kExitOk;
+    return printRobot(file, model::readRobot(reader, reader.root()));
   }
   return findKind(reader).check(reader);
 }

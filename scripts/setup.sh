@@ -11,6 +11,8 @@ packages=(cmake g++ make pkg-config libeigen3-dev libbullet-dev libbullet-extras
   catch2 libcli11-dev libbenchmark-dev liborocos-kdl-dev libboost-math-dev python3 python3-jsonschema
   python3-yaml  # the envelope spot check and the campaign tests read YAML
   libginac-dev  # GiNaC (with CLN): the closed forms of `taskframe dynamics --symbolic`
+  liburdfdom-dev  # URDF robots (urdfdom, with TinyXML and console_bridge)
+  libkdl-parser-dev libdart-dev libdart-utils-urdf-dev  # the URDF tests' oracles: KDL's and DART's readers
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib  # the Python package
   chromium  # chromium: the run report's browser test
   slurm-wlm munge)  # the campaign tests' one-node Slurm cluster (tests/campaign/slurm_cluster.sh)

@@ -33,6 +33,22 @@ foreach(dir ${test_dirs})
   endif()
 endforeach()
 
+# The URDF oracles (tests/dynamics/urdf_oracle_test.cpp): ROS's kdl_parser (a URDF as a KDL tree)
+# and DART's URDF loader, Debian's libkdl-parser-dev, libdart-dev and libdart-utils-urdf-dev.
+# (Debian's kdl_parser.pc requires ROS's pluginlib, which Debian does not ship: the library and
+# header are found directly.)
+if(TARGET test_dynamics)
+  find_library(TASKFRAME_KDL_PARSER kdl_parser REQUIRED)
+  find_path(TASKFRAME_KDL_PARSER_INCLUDE kdl_parser/kdl_parser.hpp REQUIRED)
+  find_package(DART 6.12 REQUIRED CONFIG COMPONENTS utils-urdf)
+  target_include_directories(test_dynamics PRIVATE ${TASKFRAME_KDL_PARSER_INCLUDE})
+  target_link_libraries(test_dynamics PRIVATE ${TASKFRAME_KDL_PARSER} PkgConfig::URDFDOM dart
+                                              dart-utils-urdf)
+endif()
+if(TARGET test_model)
+  target_link_libraries(test_model PRIVATE PkgConfig::URDFDOM)  # limits read back with urdfdom
+endif()
+
 # The fuzz regression test replays saved inputs through the fuzz targets' entry (fuzz/).
 if(TARGET test_fuzz)
   target_sources(test_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/fuzz/fuzz_entry.cpp)

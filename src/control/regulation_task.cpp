@@ -175,8 +175,9 @@ RegulationTask readRegulationTask(const yaml::Reader& r) {
   RegulationTask task;
   task.name = r.string(r.require(root, "name", "the task"), "name");
   const YAML::Node robot_node = r.require(root, "robot", "the task");
-  task.robot_file = r.relativePath(robot_node, "robot");
-  task.robot = model::readRobot(task.robot_file);
+  auto robot = model::readRobotEntry(r, robot_node);
+  task.robot_file = robot.file;
+  task.robot = std::move(robot.model);
   const int n = task.robot.dof();
 
   const YAML::Node initial = r.require(root, "initial", "the task");

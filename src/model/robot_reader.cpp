@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
+#include "taskframe/model/urdf_reader.hpp"
 #include "taskframe/yaml/reader.hpp"
 
 namespace taskframe::model {
@@ -39,8 +40,8 @@ Eigen::Matrix3d readInertia(const Reader& r, const YAML::Node& node) {
       auto v = r.optional(node, key);
       return v ? r.number(*v, std::string("inertia ") + key) : 0.0;
     };
-    I << term("ixx"), term("ixy"), term("ixz"), term("ixy"), term("iyy"), term("iyz"),
-        term("ixz"), term("iyz"), term("izz");
+    I << term("ixx"), term("ixy"), term("ixz"), term("ixy"), term("iyy"), term("iyz"), term("ixz"),
+        term("iyz"), term("izz");
   }
   // A physical inertia has non-negative principal moments obeying the triangle inequality.
   const Eigen::Vector3d l = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();
@@ -63,9 +64,13 @@ Inertial readInertial(const Reader& r, const YAML::Node& node, const std::string
   return in;
 }
 
-double readTorqueLimit(const Reader& r, const YAML::Node& node, const std::string& what) {
-  auto limit = r.optional(node, "tau_max");
-  return limit ? r.positive(*limit, what + " tau_max") : 0.0;
+/// tau_max, q_min, q_max, qd_max of a link or DH row (all optional).
+void readLimits(const Reader& r, const YAML::Node& node, const std::string& what, Body& b) {
+  if (auto limit = r.optional(node, "tau_max")) b.tau_max = r.positive(*limit, what + " tau_max");
+  if (auto limit = r.optional(node, "qd_max")) b.qd_max = r.positive(*limit, what + " qd_max");
+  if (auto limit = r.optional(node, "q_min")) b.q_min = r.number(*limit, what + " q_min");
+  if (auto limit = r.optional(node, "q_max")) b.q_max = r.number(*limit, what + " q_max");
+  if (b.q_min > b.q_max) r.fail(r.keyNode(node, "q_max"), what + " q_max is below q_min");
 }
 
 Inertial expressedIn(const Inertial& in, const Eigen::Isometry3d& T_joint_link) {
@@ -79,7 +84,9 @@ std::vector<Body> readLinks(const Reader& r, const YAML::Node& links) {
   if (!links.IsSequence()) r.fail(links, "links must be a list");
   std::vector<Body> bodies;
   for (const auto& link : links) {
-    r.expectKeys(link, "a link", {"name", "joint", "mass", "com", "inertia", "tau_max"});
+    r.expectKeys(
+        link, "a link",
+        {"name", "joint", "mass", "com", "inertia", "tau_max", "q_min", "q_max", "qd_max"});
     Body b;
     b.name = r.string(r.require(link, "name", "a link"), "link name");
     const std::string what = "link '" + b.name + "'";
@@ -93,9 +100,10 @@ std::vector<Body> readLinks(const Reader& r, const YAML::Node& links) {
     const Eigen::Vector3d a = r.vector3(axis, what + " joint axis");
     if (a.norm() < 1e-12) r.fail(axis, what + " joint axis is zero");
     b.axis = a.normalized();
-    if (auto origin = r.optional(joint, "origin")) b.T_parent_joint = r.pose(*origin, what + " origin");
+    if (auto origin = r.optional(joint, "origin"))
+      b.T_parent_joint = r.pose(*origin, what + " origin");
     b.inertial = readInertial(r, link, what);
-    b.tau_max = readTorqueLimit(r, link, what);
+    readLimits(r, link, what, b);
     bodies.push_back(b);
   }
   return bodies;
@@ -109,7 +117,8 @@ std::vector<Body> readDh(const Reader& r, const YAML::Node& rows) {
   for (const auto& row : rows) {
     ++index;
     r.expectKeys(row, "a DH row",
-                 {"name", "type", "a", "alpha", "d", "theta", "mass", "com", "inertia", "tau_max"});
+                 {"name", "type", "a", "alpha", "d", "theta", "mass", "com", "inertia", "tau_max",
+                  "q_min", "q_max", "qd_max"});
     Body b;
     auto name = r.optional(row, "name");
     b.name = name ? r.string(*name, "DH row name") : "link" + std::to_string(index);
@@ -135,7 +144,7 @@ std::vector<Body> readDh(const Reader& r, const YAML::Node& rows) {
       b.T_joint_link = dhTail(a, alpha, d);
     }
     b.inertial = expressedIn(readInertial(r, row, what), b.T_joint_link);
-    b.tau_max = readTorqueLimit(r, row, what);
+    readLimits(r, row, what, b);
     T_previous_joint_link = b.T_joint_link;
     bodies.push_back(b);
   }
@@ -145,6 +154,7 @@ std::vector<Body> readDh(const Reader& r, const YAML::Node& rows) {
 }  // namespace
 
 RobotModel readRobot(const std::filesystem::path& file) {
+  if (isUrdfFile(file)) return readUrdf(file);
   const Reader reader = Reader::load(file);
   return readRobot(reader, reader.root());
 }
@@ -165,7 +175,8 @@ RobotModel readRobot(const Reader& r, const YAML::Node& node) {
   if (model.bodies.empty()) r.fail(chain, "the robot has no links");
 
   if (auto base = r.optional(node, "base")) {
-    model.bodies.front().T_parent_joint = r.pose(*base, "base") * model.bodies.front().T_parent_joint;
+    model.bodies.front().T_parent_joint =
+        r.pose(*base, "base") * model.bodies.front().T_parent_joint;
   }
   Eigen::Isometry3d T_link_tool = Eigen::Isometry3d::Identity();
   if (auto tool = r.optional(node, "tool")) T_link_tool = r.pose(*tool, "tool");
@@ -185,14 +196,39 @@ RobotModel readRobot(const Reader& r, const YAML::Node& node) {
         const Eigen::Vector3d axis_base = R * b.axis;
         if (!first_axis) first_axis = axis_base;
         if (first_axis->cross(axis_base).norm() > 1e-9) {
-          r.fail(*coordinates, "absolute coordinates need parallel revolute axes; link '" +
-                                   b.name + "' is not parallel to the first revolute joint");
+          r.fail(*coordinates, "absolute coordinates need parallel revolute axes; link '" + b.name +
+                                   "' is not parallel to the first revolute joint");
         }
       }
     }
   }
   finalize(model);
   return model;
+}
+
+RobotEntry readRobotEntry(const Reader& r, const YAML::Node& node) {
+  RobotEntry entry;
+  if (node.IsMap()) {
+    r.expectKeys(node, "the robot", {"urdf", "base", "tool"});
+    entry.file = r.relativePath(r.require(node, "urdf", "the robot"), "robot urdf");
+    if (!isUrdfFile(entry.file)) {
+      r.fail(node["urdf"], "robot urdf '" + entry.file.filename().string() +
+                               "' is not a .urdf file (a YAML robot is written robot: FILE)");
+    }
+    UrdfChain chain;
+    if (auto base = r.optional(node, "base")) chain.base = r.string(*base, "robot base link");
+    if (auto tool = r.optional(node, "tool")) chain.tool = r.string(*tool, "robot tool link");
+    entry.model = readUrdf(entry.file, chain);
+    return entry;
+  }
+  if (!node.IsScalar()) {
+    r.fail(node,
+           "robot must be a file (robots/arm.yaml, robots/arm.urdf) or "
+           "{urdf: FILE, base: LINK, tool: LINK}");
+  }
+  entry.file = r.relativePath(node, "robot");
+  entry.model = readRobot(entry.file);
+  return entry;
 }
 
 }  // namespace taskframe::model

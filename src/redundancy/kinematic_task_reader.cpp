@@ -164,8 +164,7 @@ KinematicTask readKinematicTask(const yaml::Reader& reader) {
                      "damping", "feedback_gain", "sim", "singularity_tolerance", "analysis"});
   KinematicTask out;
   out.name = reader.string(reader.require(root, "name", "the task"), "name");
-  out.robot =
-      model::readRobot(reader.relativePath(reader.require(root, "robot", "the task"), "robot"));
+  out.robot = model::readRobotEntry(reader, reader.require(root, "robot", "the task")).model;
   const int n = out.robot.dof();
   out.initial_q = reader.vector(reader.require(root, "initial_q", "the task"), "initial_q", n);
 

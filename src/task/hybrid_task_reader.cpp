@@ -755,8 +755,9 @@ HybridTask readHybridTask(const Reader& r) {
 
   HybridTask task;
   task.name = r.string(r.require(root, "name", "the task"), "name");
-  task.robot_path = r.relativePath(r.require(root, "robot", "the task"), "robot");
-  task.robot = model::readRobot(task.robot_path);
+  auto robot = model::readRobotEntry(r, r.require(root, "robot", "the task"));
+  task.robot_path = robot.file;
+  task.robot = std::move(robot.model);
   task.settings = readHybridSettings(r, root);
   Eigen::VectorXd& friction = task.settings.scene.joint_friction;
   if (friction.size() == 1) {

@@ -217,8 +217,7 @@ TimeScalingTask readTimeScalingTask(const Reader& reader) {
                      "trajectory", "grid", "time_optimal"});
   TimeScalingTask task;
   task.name = reader.string(reader.require(root, "name", "the task"), "name");
-  task.robot =
-      model::readRobot(reader.relativePath(reader.require(root, "robot", "the task"), "robot"));
+  task.robot = model::readRobotEntry(reader, reader.require(root, "robot", "the task")).model;
   const int n = task.robot.dof();
   task.bounds = readBounds(reader, task.robot);
 

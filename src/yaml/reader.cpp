@@ -15,6 +15,11 @@ namespace {
 /// `FILE:LINE:COL: error: …`, or `FILE: error: …` for what concerns the whole file.
 std::string located(const Mark& mark, const std::string& message) {
   if (mark.line <= 0) return mark.file + ": error: " + message;
+  if (mark.column <= 0) {  // a line without a column (a URDF element's)
+    std::string out = mark.file;
+    out.append(":").append(std::to_string(mark.line)).append(": error: ").append(message);
+    return out;
+  }
   return mark.file + ":" + std::to_string(mark.line) + ":" + std::to_string(mark.column) +
          ": error: " + message;
 }

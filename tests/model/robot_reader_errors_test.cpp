@@ -15,7 +15,8 @@ struct BadFile {
 
 const BadFile kBadFiles[] = {
     {"unknown_key.yaml", 6, 5,
-     "unknown key 'colour' in a link (allowed: name, joint, mass, com, inertia, tau_max)"},
+     "unknown key 'colour' in a link (allowed: name, joint, mass, com, inertia, tau_max, q_min, "
+     "q_max, qd_max)"},
     {"missing_mass.yaml", 3, 5, "missing 'mass' in link 'link1'"},
     {"negative_mass.yaml", 5, 11, "link 'link1' mass must not be negative"},
     {"nonsymmetric_inertia.yaml", 7, 7, "inertia matrix is not symmetric"},

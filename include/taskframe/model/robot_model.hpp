@@ -1,9 +1,11 @@
 #pragma once
 /// @file The robot model: an immutable serial chain of rigid links (Pinocchio's Model). Per-call
-/// scratch lives in model::Workspace. Read one from YAML with model::readRobot.
+/// scratch lives in model::Workspace. Read one from YAML or URDF with model::readRobot
+/// (model/robot_reader.hpp, model/urdf_reader.hpp).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -19,9 +21,9 @@ enum class Coordinates {
 
 /// Mass properties of one link, in its joint frame.
 struct Inertial {
-  double mass = 0;                                         ///< kg
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();           ///< m, in the joint frame
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();       ///< kg·m², about the COM, joint axes
+  double mass = 0;                                    ///< kg
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();      ///< m, in the joint frame
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< kg·m², about the COM, joint axes
 };
 
 /// One body of the chain. Internally every body is described in its *joint frame*: the frame
@@ -37,6 +39,15 @@ struct Body {
   Eigen::Isometry3d T_joint_link = Eigen::Isometry3d::Identity();
   Inertial inertial;
   double tau_max = 0;  ///< N or N·m; 0 when the file gives no limit
+  /// Joint position limits (rad or m, in joint variables θ); ±infinity when the file gives none
+  /// (a continuous URDF joint, a YAML link without q_min/q_max). Kept, not enforced.
+  double q_min = -std::numeric_limits<double>::infinity();
+  double q_max = std::numeric_limits<double>::infinity();
+  double qd_max = 0;  ///< rad/s or m/s; 0 when the file gives no limit
+  /// URDF robots: the joint's name, and the links merged into this body by fixed joints (the
+  /// joint's child link first). Empty for YAML robots.
+  std::string joint_name;
+  std::vector<std::string> merged_links;
 };
 
 struct RobotModel {
@@ -45,6 +56,8 @@ struct RobotModel {
   std::vector<Body> bodies;
   Eigen::Isometry3d T_last_tool = Eigen::Isometry3d::Identity();  ///< tool in the last joint frame
   Coordinates coordinates = Coordinates::kJoint;
+  /// URDF robots: the links the chain runs between; empty for YAML robots.
+  std::string base_link, tool_link;
   /// θ = A q; identity for joint coordinates.
   Eigen::MatrixXd theta_from_q;
 
