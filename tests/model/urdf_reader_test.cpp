@@ -147,83 +147,93 @@ TEST_CASE("URDF limits, gravity and chain ends come from the file", "[model][urd
   CHECK(part.bodies[2].merged_links == std::vector<std::string>{"l4", "l4_sensor"});
 }
 
-TEST_CASE("URDF mistakes are refused naming the element", "[model][urdf][errors]") {
-  SECTION("broken XML: the parser's line") {
-    std::string xml = twoJointUrdf();
-    xml.replace(xml.find("</joint>"), 8, "</jont>");
-    CHECK_THAT(errorOf(xml), Contains("arm.urdf:7: error: broken XML"));
-  }
-  SECTION("not a robot") {
-    CHECK_THAT(errorOf("<?xml version=\"1.0\"?>\n<world name=\"w\"/>\n"),
-               Contains("arm.urdf:2: error: not a URDF: the root element must be <robot>"));
-  }
-  SECTION("a joint's parent link does not exist: urdfdom's message, the joint's line") {
-    std::string xml = twoJointUrdf();
-    xml.replace(xml.find("<parent link=\"link1\"/>"), 22, "<parent link=\"lnk1\"/>");
-    const std::string message = errorOf(xml);
-    CHECK_THAT(message, Contains("arm.urdf:12: error: invalid URDF"));
-    CHECK_THAT(message, Contains("lnk1"));
-  }
-  SECTION("no such base or tool link") {
-    CHECK_THAT(errorOf(twoJointUrdf(), {"bass", ""}),
-               Contains("arm.urdf: error: no link 'bass' (the base) in the URDF (links: base, "
-                        "link1, link2, tip)"));
-    CHECK_THAT(errorOf(twoJointUrdf(), {"", "tool0"}),
-               Contains("arm.urdf: error: no link 'tool0' (the tool)"));
-  }
-  SECTION("negative mass") {
-    CHECK_THAT(errorOf(twoJointUrdf(R"(<inertial><mass value="-1"/>
-      <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>)")),
-               Contains("arm.urdf:17: error: link 'link2': negative mass -1 kg"));
-  }
-  SECTION("inertia not positive definite") {
-    CHECK_THAT(errorOf(twoJointUrdf(R"(<inertial><mass value="1"/>
-      <inertia ixx="0.01" ixy="0.02" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>)")),
-               Contains("arm.urdf:17: error: link 'link2': inertia is not positive definite"));
-    CHECK_THAT(errorOf(twoJointUrdf(R"(<inertial><mass value="1"/>
-      <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial>)")),
-               Contains("link 'link2': inertia is not positive definite"));
-  }
-  SECTION("inertia breaking the triangle inequality") {
-    CHECK_THAT(errorOf(twoJointUrdf(R"(<inertial><mass value="1"/>
-      <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.05"/></inertial>)")),
-               Contains("arm.urdf:17: error: link 'link2': inertia violates the triangle "
-                        "inequality"));
-  }
-  SECTION("several leaves and no tool: the leaves are named") {
-    const std::string camera = R"(  <joint name="camera_mount" type="fixed">
-    <parent link="base"/><child link="camera"/>
-  </joint>
-  <link name="camera"/>
+TEST_CASE("URDF error: broken XML: the parser's line", "[model][urdf][errors]") {
+  std::string xml = twoJointUrdf();
+  xml.replace(xml.find("</joint>"), 8, "</jont>");
+  CHECK_THAT(errorOf(xml), Contains("arm.urdf:7: error: broken XML"));
+}
+
+TEST_CASE("URDF error: not a robot", "[model][urdf][errors]") {
+  CHECK_THAT(errorOf("<?xml version=\"1.0\"?>\n<world name=\"w\"/>\n"),
+             Contains("arm.urdf:2: error: not a URDF: the root element must be <robot>"));
+}
+
+TEST_CASE("URDF error: a joint's parent link does not exist: urdfdom's message, the joint's line",
+          "[model][urdf][errors]") {
+  std::string xml = twoJointUrdf();
+  xml.replace(xml.find("<parent link=\"link1\"/>"), 22, "<parent link=\"lnk1\"/>");
+  const std::string message = errorOf(xml);
+  CHECK_THAT(message, Contains("arm.urdf:12: error: invalid URDF"));
+  CHECK_THAT(message, Contains("lnk1"));
+}
+
+TEST_CASE("URDF error: no such base or tool link", "[model][urdf][errors]") {
+  CHECK_THAT(errorOf(twoJointUrdf(), {"bass", ""}),
+             Contains("arm.urdf: error: no link 'bass' (the base) in the URDF (links: base, "
+                      "link1, link2, tip)"));
+  CHECK_THAT(errorOf(twoJointUrdf(), {"", "tool0"}),
+             Contains("arm.urdf: error: no link 'tool0' (the tool)"));
+}
+
+TEST_CASE("URDF error: negative mass", "[model][urdf][errors]") {
+  CHECK_THAT(errorOf(twoJointUrdf(R"(<inertial><mass value="-1"/>
+    <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>)")),
+             Contains("arm.urdf:17: error: link 'link2': negative mass -1 kg"));
+}
+
+TEST_CASE("URDF error: inertia not positive definite", "[model][urdf][errors]") {
+  CHECK_THAT(errorOf(twoJointUrdf(R"(<inertial><mass value="1"/>
+    <inertia ixx="0.01" ixy="0.02" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>)")),
+             Contains("arm.urdf:17: error: link 'link2': inertia is not positive definite"));
+  CHECK_THAT(errorOf(twoJointUrdf(R"(<inertial><mass value="1"/>
+    <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial>)")),
+             Contains("link 'link2': inertia is not positive definite"));
+}
+
+TEST_CASE("URDF error: inertia breaking the triangle inequality", "[model][urdf][errors]") {
+  CHECK_THAT(errorOf(twoJointUrdf(R"(<inertial><mass value="1"/>
+    <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.05"/></inertial>)")),
+             Contains("arm.urdf:17: error: link 'link2': inertia violates the triangle "
+                      "inequality"));
+}
+
+TEST_CASE("URDF error: several leaves and no tool: the leaves are named", "[model][urdf][errors]") {
+  const std::string camera = R"(  <joint name="camera_mount" type="fixed">
+  <parent link="base"/><child link="camera"/>
+</joint>
+<link name="camera"/>
 )";
-    CHECK_THAT(errorOf(twoJointUrdf(kLink2Inertial, camera)),
-               Contains("arm.urdf: error: the tree below 'base' has 2 leaves (camera, tip): "
-                        "name the tool link"));
-    // With the tool named, the fixed camera on the base is no part of the chain.
-    CHECK(model::readUrdfString(twoJointUrdf(kLink2Inertial, camera), "arm.urdf", {"", "tip"})
-              .dof() == 2);
-  }
-  SECTION("a moving joint branching off the chain") {
-    const std::string finger = R"(  <joint name="finger" type="prismatic">
-    <parent link="link1"/><child link="finger_link"/>
-    <axis xyz="0 1 0"/><limit lower="0" upper="0.04" effort="20" velocity="0.2"/>
-  </joint>
-  <link name="finger_link"/>
+  CHECK_THAT(errorOf(twoJointUrdf(kLink2Inertial, camera)),
+             Contains("arm.urdf: error: the tree below 'base' has 2 leaves (camera, tip): "
+                      "name the tool link"));
+  // With the tool named, the fixed camera on the base is no part of the chain.
+  CHECK(
+      model::readUrdfString(twoJointUrdf(kLink2Inertial, camera), "arm.urdf", {"", "tip"}).dof() ==
+      2);
+}
+
+TEST_CASE("URDF error: a moving joint branching off the chain", "[model][urdf][errors]") {
+  const std::string finger = R"(  <joint name="finger" type="prismatic">
+  <parent link="link1"/><child link="finger_link"/>
+  <axis xyz="0 1 0"/><limit lower="0" upper="0.04" effort="20" velocity="0.2"/>
+</joint>
+<link name="finger_link"/>
 )";
-    CHECK_THAT(errorOf(twoJointUrdf(kLink2Inertial, finger), {"", "tip"}),
-               Contains("arm.urdf:25: error: joint 'finger' (prismatic) branches off the chain "
-                        "at link 'link1'"));
-  }
-  SECTION("no path from the base down to the tool") {
-    CHECK_THAT(errorOf(twoJointUrdf(), {"link2", "link1"}),
-               Contains("arm.urdf:8: error: no path from the base 'link2' down to the tool "
-                        "'link1': the tool is not below the base"));
-  }
-  SECTION("a floating joint on the chain") {
-    std::string xml = twoJointUrdf();
-    xml.replace(xml.find("type=\"prismatic\""), 16, "type=\"floating\"");
-    CHECK_THAT(errorOf(xml), Contains("arm.urdf:12: error: joint 'j2' is floating"));
-  }
+  CHECK_THAT(errorOf(twoJointUrdf(kLink2Inertial, finger), {"", "tip"}),
+             Contains("arm.urdf:25: error: joint 'finger' (prismatic) branches off the chain "
+                      "at link 'link1'"));
+}
+
+TEST_CASE("URDF error: no path from the base down to the tool", "[model][urdf][errors]") {
+  CHECK_THAT(errorOf(twoJointUrdf(), {"link2", "link1"}),
+             Contains("arm.urdf:8: error: no path from the base 'link2' down to the tool "
+                      "'link1': the tool is not below the base"));
+}
+
+TEST_CASE("URDF error: a floating joint on the chain", "[model][urdf][errors]") {
+  std::string xml = twoJointUrdf();
+  xml.replace(xml.find("type=\"prismatic\""), 16, "type=\"floating\"");
+  CHECK_THAT(errorOf(xml), Contains("arm.urdf:12: error: joint 'j2' is floating"));
 }
 
 TEST_CASE("A task's robot: node takes a URDF, and a bad node is FILE:LINE:COL", "[model][urdf]") {
