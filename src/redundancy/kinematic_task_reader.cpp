@@ -12,7 +12,8 @@
 namespace taskframe::redundancy {
 namespace {
 
-/// A joint or link named by its 1-based index or its name; returns the 0-based index.
+/// A joint or link named by its 1-based index or its name (a URDF joint's own name too); returns
+/// the 0-based index.
 int readBodyIndex(const yaml::Reader& reader, const YAML::Node& node,
                   const model::RobotModel& robot, const std::string& what) {
   const int n = robot.dof();
@@ -30,7 +31,9 @@ int readBodyIndex(const yaml::Reader& reader, const YAML::Node& node,
     return index - 1;
   }
   for (int i = 0; i < n; ++i) {
-    if (robot.bodies[i].name == text) return i;
+    // A URDF robot's joint is named by its link or its own name (panda_link2, panda_joint2).
+    const model::Body& b = robot.bodies[i];
+    if (b.name == text || (!b.joint_name.empty() && b.joint_name == text)) return i;
   }
   reader.fail(
       node, "unknown " + what + " '" + text + "' (robot '" + robot.name + "' has: " + names + ")");

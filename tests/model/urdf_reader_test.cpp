@@ -16,6 +16,7 @@
 #include "taskframe/kinematics/forward_kinematics.hpp"
 #include "taskframe/kinematics/jacobian.hpp"
 #include "taskframe/model/robot_reader.hpp"
+#include "taskframe/redundancy/kinematic_task_reader.hpp"
 #include "taskframe/yaml/reader.hpp"
 
 namespace {
@@ -267,4 +268,21 @@ TEST_CASE("A task's robot: node takes a URDF, and a bad node is FILE:LINE:COL", 
   // A mistake inside the URDF is the URDF's own error.
   CHECK_THAT(error("robot: {urdf: robots/panda.urdf, tool: hand}\n"),
              Contains("panda.urdf: error: no link 'hand' (the tool)"));
+}
+
+TEST_CASE("A kinematic task names a URDF joint by its joint or its link", "[model][urdf]") {
+  const auto task = [](const std::string& joint) {
+    const std::string text =
+        "kind: kinematic\nname: urdf-joint\nrobot: robots/panda.urdf\n"
+        "initial_q: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]\ntasks:\n"
+        "  - {name: hold, type: joint, joint: " +
+        joint +
+        ", reference: {type: constant, value: 0}}\n"
+        "sim: {dt: 0.01, duration: 0.1}\n";
+    return redundancy::readKinematicTask(
+        yaml::Reader::fromString(text, "task.yaml", kRobots + ".."));
+  };
+  CHECK(task("panda_joint3").tasks.at(0).joint == 2);
+  CHECK(task("panda_link3").tasks.at(0).joint == 2);
+  CHECK_THROWS_WITH(task("panda_joint9"), Contains("unknown joint 'panda_joint9'"));
 }
