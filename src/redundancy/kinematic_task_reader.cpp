@@ -12,7 +12,8 @@
 namespace taskframe::redundancy {
 namespace {
 
-/// A joint or link named by its 1-based index or its name; returns the 0-based index.
+/// A joint or link named by its 1-based index or its name (a URDF joint's own name too); returns
+/// the 0-based index.
 int readBodyIndex(const yaml::Reader& reader, const YAML::Node& node,
                   const model::RobotModel& robot, const std::string& what) {
   const int n = robot.dof();
@@ -30,7 +31,9 @@ int readBodyIndex(const yaml::Reader& reader, const YAML::Node& node,
     return index - 1;
   }
   for (int i = 0; i < n; ++i) {
-    if (robot.bodies[i].name == text) return i;
+    // A URDF robot's joint is named by its link or its own name (panda_link2, panda_joint2).
+    const model::Body& b = robot.bodies[i];
+    if (b.name == text || (!b.joint_name.empty() && b.joint_name == text)) return i;
   }
   reader.fail(
       node, "unknown " + what + " '" + text + "' (robot '" + robot.name + "' has: " + names + ")");
@@ -164,8 +167,7 @@ KinematicTask readKinematicTask(const yaml::Reader& reader) {
                      "damping", "feedback_gain", "sim", "singularity_tolerance", "analysis"});
   KinematicTask out;
   out.name = reader.string(reader.require(root, "name", "the task"), "name");
-  out.robot =
-      model::readRobot(reader.relativePath(reader.require(root, "robot", "the task"), "robot"));
+  out.robot = model::readRobotEntry(reader, reader.require(root, "robot", "the task")).model;
   const int n = out.robot.dof();
   out.initial_q = reader.vector(reader.require(root, "initial_q", "the task"), "initial_q", n);
 
