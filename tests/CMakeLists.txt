@@ -102,3 +102,14 @@ if(NOT TASKFRAME_SANITIZE)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/examples.cmake)
   set_tests_properties("examples: installed package" PROPERTIES TIMEOUT 600)
 endif()
+
+# Every key of the hybrid schema, one bad value at a time: `check` and `run` refuse it alike, at
+# the key's line or an enclosing one (tests/task/schema_walk.py). A behaviour test of the CLI,
+# run in the plain build only (it starts some 600 processes).
+if(NOT TASKFRAME_SANITIZE)
+  add_test(NAME "task: check and run agree on every key of the hybrid schema"
+    COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/task/schema_walk.py $<TARGET_FILE:taskframe>
+            ${PROJECT_SOURCE_DIR})
+  set_tests_properties("task: check and run agree on every key of the hybrid schema"
+    PROPERTIES TIMEOUT 300)
+endif()
