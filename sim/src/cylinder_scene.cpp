@@ -111,6 +111,11 @@ CylinderScene::CylinderScene(World& world, RobotBody& robot, const CylinderScene
     plane_info.m_rollingFriction = 0;
     plane_info.m_spinningFriction = 0;
     plane_ = world.keep(std::make_unique<btRigidBody>(plane_info));
+    // Compliant plane: each of the ring's N points gets k/N and c/N (Bullet adds the payload's
+    // default contact damping, 0.1 N·s/m per point; btManifoldResult: stiffnesses in series).
+    if (options.plane_stiffness > 0)
+      plane_->setContactStiffnessAndDamping(options.plane_stiffness / options.ring_spheres,
+                                            options.plane_damping / options.ring_spheres);
     world.addRigidBody(plane_, kGroupEnvironment, kGroupPayload | kGroupRobot | kGroupTool);
   }
   if (options.hole) {

@@ -17,6 +17,7 @@
 #include "taskframe/sim/moving_average.hpp"
 #include "taskframe/sim/replay_recorder.hpp"
 #include "taskframe/sim/robot_body.hpp"
+#include "taskframe/sim/velocity_plant.hpp"
 #include "taskframe/sim/world.hpp"
 #include "taskframe/sim/wrist_sensor.hpp"
 
@@ -24,6 +25,8 @@ namespace taskframe::sim {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+/// The velocity interface commands no torque: the motors carry the arm.
+const Eigen::Matrix<double, 6, 1> kZeroTorque = Eigen::Matrix<double, 6, 1>::Zero();
 constexpr double kPi = 3.14159265358979323846;
 /// After a contact loss the run goes on this long (s) to show the safe hold.
 constexpr double kHoldShowTime = 0.5;
@@ -224,6 +227,8 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   CylinderSceneOptions scene_options;
   scene_options.plane_height = plane_z;
   scene_options.plane_friction = settings.scene.plane.friction;
+  scene_options.plane_stiffness = settings.scene.plane.stiffness.value_or(0.0);
+  scene_options.plane_damping = settings.scene.plane.damping;
   scene_options.radius = payload_spec.radius;
   scene_options.height = payload_spec.height;
   scene_options.mass = payload_spec.mass;
@@ -242,7 +247,12 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
       control::modelPayload(payload_spec, settings.controller.model_payload);
   model_payload.p_payload_origin = payload.p_payload_origin;
   control::HybridController controller(task.robot, options.T_world_base, model_payload,
-                                       settings.controller, task.task_frame, path, dt);
+                                       settings.controller, task.task_frame, path,
+                                       controlPeriod(task));
+  // The velocity interface (issue 17): velocity motors, the controller at its rate.
+  std::optional<VelocityInterface> velocity;
+  if (settings.controller.interface == task::ControllerSettings::Interface::kVelocity)
+    velocity.emplace(world, robot, controller, task);
   control::HybridPhases phases(task, dt);
 
   // The log.
@@ -280,6 +290,9 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   for (int j = 0; j < n; ++j) c_q[j] = log.add("q" + std::to_string(j + 1));
   for (int j = 0; j < n; ++j) c_tau[j] = log.add("tau" + std::to_string(j + 1));
   for (int i = 0; i < 6; ++i) c_sensor[i] = log.add(std::string("sensor_") + wrench_names[i]);
+  std::vector<int> c_qd_cmd(velocity ? n : 0);
+  for (std::size_t j = 0; j < c_qd_cmd.size(); ++j)
+    c_qd_cmd[j] = log.add("qd_cmd" + std::to_string(j + 1));
   const int c_dls = log.add("dls_active");
   const int c_sat = log.add("saturated_joints");
   const int max_steps = static_cast<int>(std::ceil(settings.sim.duration / dt - 1e-9));
@@ -325,7 +338,11 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   robot.jointPositions(q);
   robot.jointVelocities(qd);
   Eigen::Matrix<double, 6, 1> exact = scene.weldWrenchTool();
-  controller.reset(q, qd, sensor.read(exact));
+  if (velocity) {
+    velocity->reset(q, qd, sensor.read(exact));
+  } else {
+    controller.reset(q, qd, sensor.read(exact));
+  }
 
   const Clock::time_point loop_start = Clock::now();
   const std::clock_t cpu_start = std::clock();
@@ -351,7 +368,9 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
       }
       if (t >= hold_until) break;
     }
-    const Eigen::Matrix<double, 6, 1>& tau6 = controller.step(q, qd, reading, command);
+    if (velocity) velocity->step(step, q, qd, reading, command);
+    const Eigen::Matrix<double, 6, 1>& tau6 =
+        velocity ? kZeroTorque : controller.step(q, qd, reading, command);
     const control::ControllerState& cs = controller.state();
     if (!cs.finite || !q.allFinite() || !qd.allFinite()) {
       result.diverged = true;
@@ -444,6 +463,7 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
       log.set(c_q[j], q[j]);
       log.set(c_tau[j], tau[j]);
     }
+    for (std::size_t j = 0; j < c_qd_cmd.size(); ++j) log.set(c_qd_cmd[j], velocity->applied()[j]);
     log.set(c_dls, cs.dls_active ? 1 : 0);
     log.set(c_sat, saturated);
     if (replay && replay->due(t)) {
@@ -475,7 +495,7 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   result.phases = phases.timeline();
   result.completed =
       !result.diverged && (phases.finished() || result.contact_lost || step >= max_steps);
-  result.dls_steps = controller.dlsSteps();
+  result.dls_steps = velocity ? velocity->controller().dlsSteps() : controller.dlsSteps();
   result.wall_time = std::chrono::duration<double>(loop_end - loop_start).count();
   result.real_time_factor = result.wall_time > 0 ? result.sim_time / result.wall_time : 0;
   if (step > 0) {

@@ -1,6 +1,5 @@
 #include "taskframe/control/hybrid_controller.hpp"
 
-#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -14,9 +13,6 @@ namespace taskframe::control {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-/// Below this smallest singular value of J_o the joint acceleration comes from damped least
-/// squares with a damping that grows as σ_min falls (Nakamura & Hanafusa 1986; Chiaverini 1997).
-constexpr double kDlsThreshold = 0.02;
 /// Window (m) of arc length searched around the previous step's s for the closest path point.
 constexpr double kPathWindow = 0.05;
 
@@ -100,7 +96,6 @@ HybridController::HybridController(const model::RobotModel& robot,
   p_desired_.setZero();
   R_desired_.setIdentity();
   qd_prev_.setZero();
-  singular_vector_.setConstant(1.0 / std::sqrt(6.0));
   for (int j = 0; j < 6; ++j) tau_max_[j] = model_.bodies[j].tau_max;
 }
 
@@ -113,7 +108,8 @@ void HybridController::kinematics(const Eigen::VectorXd& q, const Eigen::VectorX
   twist_world_.noalias() = J_ * qd;
   jdot_qdot_ = kinematics::pointJdotQdot(model_, ws_, q, qd, last_, p_link_o_);
   M_ = dynamics::crba(model_, ws_, q);
-  if (gains_.law == task::ControllerSettings::Law::kDecoupled) {
+  if (gains_.law == task::ControllerSettings::Law::kDecoupled ||
+      gains_.law == task::ControllerSettings::Law::kImpedance) {
     n_ = dynamics::nonlinearEffects(model_, ws_, q, qd);
   } else {
     n_ = dynamics::gravity(model_, ws_, q);
@@ -234,8 +230,8 @@ const Vector6d& HybridController::step(const Eigen::VectorXd& q, const Eigen::Ve
   // The payload's acceleration over the last step, from q̇ (what the sensor saw).
   for (int i = 0; i < 6; ++i) qdd_prev_[i] = (qd[i] - qd_prev_[i]) / dt_;
   qd_prev_ = qd;
-  accel_world_.noalias() = J_ * qdd_prev_;
-  accel_world_ += jdot_qdot_;
+  accel_world_ = jdot_qdot_;
+  if (joint_acceleration_in_estimate_) accel_world_.noalias() += J_ * qdd_prev_;
 
   // Contact wrench estimate: tared, payload-compensated, low-pass filtered (in W, then to T).
   if (taring_) {
@@ -335,37 +331,11 @@ const Vector6d& HybridController::step(const Eigen::VectorXd& q, const Eigen::Ve
     a_dot_v.head<3>() = R_wt * w_frame.cross(V.head<3>());
     a_dot_v.tail<3>() = R_wt * w_frame.cross(V.tail<3>());
     Vector6d b = A * a_task + a_dot_v - jdot_qdot_;
-    // σ_min(J_o) by inverse power iteration on (J_oᵀ J_o)⁻¹ = J_o⁻¹ J_o⁻ᵀ with the LU the solve
-    // needs anyway, warm-started from the last step (one iteration per step: J_o changes little
-    // in 1 ms; Golub & Van Loan, Matrix Computations, §7.6.1). Near the threshold the exact SVD
-    // decides.
-    lu_.compute(J_);
-    const Vector6d u = lu_.transpose().solve(singular_vector_);
-    const double u_norm = u.norm();
-    double sigma = std::isfinite(u_norm) && u_norm > 0 ? 1.0 / u_norm : 0.0;
-    if (sigma > 0) {
-      const Vector6d v = lu_.solve(u);
-      if (v.allFinite() && v.norm() > 0) singular_vector_ = v.normalized();
-    }
-    if (sigma < 2.0 * kDlsThreshold) {
-      const Eigen::JacobiSVD<Matrix6d> svd(J_);
-      sigma = svd.singularValues()[5];
-    }
-    state_.sigma_min = sigma;
-    state_.dls_active = sigma < kDlsThreshold;
-    if (state_.dls_active) {
-      // Damped least squares, λ² = λ_max² (1 − (σ/ε)²) inside the region (Chiaverini 1997).
-      const double ratio = state_.sigma_min / kDlsThreshold;
-      const double lambda2 = gains_.dls_damping * gains_.dls_damping * (1.0 - ratio * ratio);
-      Matrix6d JJt = J_ * J_.transpose();
-      JJt.diagonal().array() += lambda2;
-      llt_.compute(JJt);
-      const Vector6d y = llt_.solve(b);
-      qdd_.noalias() = J_.transpose() * y;
-      ++dls_steps_;
-    } else {
-      qdd_ = lu_.solve(b);
-    }
+    // Near singularities damped least squares (JacobianSolver; Chiaverini 1997).
+    solver_.solve(J_, b, gains_.dls_damping, qdd_);
+    state_.sigma_min = solver_.sigmaMin();
+    state_.dls_active = solver_.dampedActive();
+    if (state_.dls_active) ++dls_steps_;
     // τ = M q̈* + n + J_oᵀ A (F* + S_v F̂_f) (docs/control-reference.md 4). With
     // disturbance_compensation, on the translational motion axes of a contact, where the natural
     // constraints make the contact force zero, what F̂ measures is a disturbance (a push,
@@ -384,6 +354,18 @@ const Vector6d& HybridController::step(const Eigen::VectorXd& q, const Eigen::Ve
     tau_.noalias() = M_ * qdd_;
     tau_ += n_;
     tau_.noalias() += J_.transpose() * (A * wrench_task);
+  } else if (gains_.law == task::ControllerSettings::Law::kImpedance) {
+    // Cartesian impedance (Hogan 1985, "Impedance control", Part I; Siciliano et al., Robotics,
+    // 2009, §9.3, with the task inertia Λ₀ as the desired inertia): a mass–spring–damper
+    // a_T on every axis, the stiffness zero on the force axes (their desired pose follows the
+    // measured one), and the force reference fed forward there, no force feedback:
+    // τ = J_oᵀ A (Λ₀ a_T + S_f F_d) + n(q, q̇).
+    Vector6d w_task;
+    for (int i = 0; i < 6; ++i)
+      w_task[i] = lambda0_[i] * a_task[i] + (command.force[i] ? command.wrench_ref[i] : 0.0);
+    tau_.noalias() = J_.transpose() * (A * w_task);
+    tau_ += n_;
+    state_.dls_active = false;
   } else {
     // Raibert–Craig: τ = J_oᵀ A (S_v Λ₀ (K_p e + K_d (V_d − V)) + S_f F*) + g(q).
     Vector6d w_task;

@@ -5,17 +5,14 @@
 #include <cmath>
 #include <sstream>
 
+#include "velocity_settings_reader.hpp"
+
 namespace taskframe::task {
 namespace {
 
 /// A per-axis gain: one number for all six axes, or a list of six [x y z rx ry rz].
 Vector6d gains(const yaml::Reader& r, const YAML::Node& node, const std::string& what) {
-  if (node.IsScalar()) return Vector6d::Constant(r.nonNegative(node, what));
-  const Eigen::VectorXd v = r.vector(node, what, 6);
-  for (int i = 0; i < 6; ++i) {
-    if (v(i) < 0) r.fail(node[i], what + " must be >= 0 (got " + std::to_string(v(i)) + ")");
-  }
-  return v;
+  return axisGains(r, node, what);
 }
 
 /// A direction (any non-zero length), normalised.
@@ -60,7 +57,8 @@ SceneSettings readScene(const yaml::Reader& r, const YAML::Node& node) {
   if (auto hole = r.optional(node, "hole")) s.hole = readHole(r, *hole);
   if (auto crank = r.optional(node, "crank")) s.crank = readCrank(r, *crank);
   if (auto plane = r.optional(node, "plane")) {
-    r.expectKeys(*plane, "scene.plane", {"height", "friction"});
+    r.expectKeys(*plane, "scene.plane", {"height", "friction", "stiffness", "damping"});
+    readPlaneCompliance(r, *plane, s.plane);
     if (auto v = r.optional(*plane, "height")) s.plane.height = r.number(*v, "plane height");
     if (auto v = r.optional(*plane, "friction"))
       s.plane.friction = r.nonNegative(*v, "plane friction");
@@ -138,12 +136,17 @@ ControllerSettings readController(const yaml::Reader& r, const YAML::Node& node)
   ControllerSettings c;
   r.expectKeys(node, "controller",
                {"law", "motion", "force", "force_filter_hz", "dls_damping",
-                "disturbance_compensation", "disturbance_filter_hz", "model"});
+                "disturbance_compensation", "disturbance_filter_hz", "model", "interface", "rate",
+                "servo_delay", "admittance"});
   if (auto v = r.optional(node, "law")) {
-    c.law = r.choice(*v, "controller law", {"decoupled", "raibert-craig"}) == "decoupled"
-                ? ControllerSettings::Law::kDecoupled
-                : ControllerSettings::Law::kRaibertCraig;
+    const std::string law =
+        r.choice(*v, "controller law", {"decoupled", "raibert-craig", "impedance", "admittance"});
+    c.law = law == "decoupled"       ? ControllerSettings::Law::kDecoupled
+            : law == "raibert-craig" ? ControllerSettings::Law::kRaibertCraig
+            : law == "impedance"     ? ControllerSettings::Law::kImpedance
+                                     : ControllerSettings::Law::kAdmittance;
   }
+  readVelocityInterface(r, node, c);
   if (auto m = r.optional(node, "motion")) {
     r.expectKeys(*m, "controller.motion", {"kp", "kd", "ki"});
     if (auto v = r.optional(*m, "kp")) c.motion_kp = gains(r, *v, "motion kp");
@@ -212,6 +215,7 @@ HybridSettings readHybridSettings(const yaml::Reader& reader, const YAML::Node& 
     settings.controller = readController(reader, *n);
   if (auto n = reader.optional(root, "sensor")) settings.sensor = readSensor(reader, *n);
   if (auto n = reader.optional(root, "sim")) settings.sim = readSim(reader, *n);
+  checkVelocityInterface(reader, root, settings);
   return settings;
 }
 

@@ -18,6 +18,7 @@
 #include <Eigen/LU>
 #include <array>
 
+#include "taskframe/control/jacobian_solve.hpp"
 #include "taskframe/model/payload.hpp"
 #include "taskframe/model/robot_model.hpp"
 #include "taskframe/model/workspace.hpp"
@@ -119,6 +120,13 @@ class HybridController {
                        const AxisCommand& command);
 
   const ControllerState& state() const { return state_; }
+  /// Whether the payload's acceleration in the wrench estimate includes J_o q̈ from the q̇
+  /// difference (default) or only J̇_o q̇, the joints at constant speed: under a velocity servo
+  /// q̇ jumps at the period's start and is constant where the sensor samples it
+  /// (docs/hybrid-control.md, "The velocity interface").
+  void setJointAccelerationInEstimate(bool on) { joint_acceleration_in_estimate_ = on; }
+  /// J_o of the last step: the 6×n point Jacobian of o_T on the payload, [v; ω] in W.
+  const Matrix6d& jacobian() const { return J_; }
   /// Steps in which damped least squares was active since reset.
   long dlsSteps() const { return dls_steps_; }
 
@@ -157,9 +165,7 @@ class HybridController {
   // Per-step scratch and state (fixed size: no allocation).
   Matrix6d J_, M_;
   Vector6d n_, jdot_qdot_, twist_world_, qdd_, qdd_prev_, qd_prev_, tau_, accel_world_;
-  Eigen::PartialPivLU<Matrix6d> lu_;
-  Eigen::LLT<Matrix6d> llt_;
-  Vector6d singular_vector_;  // right singular vector estimate of σ_min
+  JacobianSolver solver_;  // J_o⁻¹ with damped least squares near singularities
   Eigen::Vector3d p_desired_;
   Eigen::Matrix3d R_desired_;
   Vector6d integral_ = Vector6d::Zero();               // ∫ (F_d − F̂) dt, T axes
@@ -172,6 +178,7 @@ class HybridController {
   Vector6d bias_sum_ = Vector6d::Zero();
   long bias_count_ = 0;
   bool taring_ = false;
+  bool joint_acceleration_in_estimate_ = true;
   double s_hint_ = 0;
   long dls_steps_ = 0;
   ControllerState state_;

@@ -23,6 +23,10 @@ struct SceneSettings {
   struct Plane {
     double height = 0.0;    ///< m, world z of the plane's top face (normal +z_world)
     double friction = 0.0;  ///< Coulomb coefficient, ≥ 0
+    /// N/m, > 0: the contact's normal stiffness (the payload's whole base on the plane; Bullet's
+    /// contact stiffness, shared by the base ring's points). Unset: rigid.
+    std::optional<double> stiffness;
+    double damping = 0.0;  ///< N·s/m, ≥ 0: the contact's normal damping (with `stiffness`)
   };
   struct Payload {
     double radius = 0.04;  ///< m, cylinder radius
@@ -79,8 +83,47 @@ struct ControllerSettings {
     kDecoupled,     ///< dynamically decoupled (inverse dynamics in the task frame),
                     ///< docs/control-reference.md 1–4
     kRaibertCraig,  ///< τ = J_oᵀ A (S_v K (x_d − x) + S_f F*) + g(q), no decoupling
+    /// Cartesian impedance on all axes with the force reference fed forward on the force axes,
+    /// τ = J_oᵀ A (Λ₀ a_T + S_f F_d) + n (docs/hybrid-control.md, "The impedance law").
+    kImpedance,
+    /// Velocity-resolved hybrid control (interface `velocity` only): motion axes V_d + K_p e,
+    /// force axes the admittance K_f (F_d − F̂) (docs/hybrid-control.md, "The velocity interface").
+    kAdmittance,
   };
   Law law = Law::kDecoupled;
+  /// What the controller commands: joint torques (the arm under torque control) or joint
+  /// velocities (a position/velocity-controlled arm such as the UR5e, at `rate`).
+  enum class Interface { kTorque, kVelocity };
+  Interface interface = Interface::kTorque;
+  /// Hz, the controller's rate: it runs every (1 / (rate·dt))-th physics step and its command is
+  /// held in between. Unset: every step (1/dt).
+  std::optional<double> rate;
+  /// Whole control periods between a velocity command and the servo acting on it (0..10).
+  int servo_delay = 1;
+  static constexpr int kMaxServoDelay = 10;
+  /// The velocity interface's gains (docs/hybrid-control.md, "The velocity interface").
+  struct Admittance {
+    /// Motion axes: V = V_d + K_p e + K_i ∫ e dt (1/s, 1/s²).
+    Vector6d motion_kp = Vector6d::Constant(20.0);
+    Vector6d motion_ki = Vector6d::Zero();
+    /// Force axes: V = K_f (F_d − F̂) + K_fi ∫ (F_d − F̂) dt, m/(N·s) and rad/(N·m·s) (and per s
+    /// for K_fi). Unset: derived from the contact stiffness for `loop_gain`.
+    std::optional<Vector6d> kf;
+    /// Unset: K_f ω_i with ω_i = min(ω_m, ω_f / 4), ω_f = K_f k the loop's crossover (rad/s)
+    /// and ω_m = kMotionBandwidth: the PI's zero a factor 4 below the crossover.
+    std::optional<Vector6d> kfi;
+    /// The dimensionless loop gain g = K_f k T that K_f is derived for when not given
+    /// (stability needs g below g_c(servo delay, filter); docs/hybrid-control.md).
+    double loop_gain = 0.25;
+    /// N/m: the contact stiffness K_f is derived from on a rigid plane (no `scene.plane.stiffness`):
+    /// the plant's measured effective stiffness (docs/hybrid-control.md).
+    double rigid_stiffness = 5e6;
+    /// The inertial bound K_f,i ≤ inertial_margin · dt / m_i (m_i the payload's mass or moment
+    /// of inertia about o_T): a velocity step Δv that the servo makes within a physics step dt
+    /// shows in the wrist sensor as m Δv / dt, a feed-through loop of gain K_f m / dt.
+    double inertial_margin = 0.5;
+  };
+  Admittance admittance;
   /// Motion axes' PID, a_T = V̇_d + K_d ė + K_p e + K_i ∫ e dt. Defaults: the closed loop
   /// ë + K_d ė + K_p e + K_i ∫ e = 0 with a triple pole at −ω_m, (s + ω_m)³, ω_m = kMotionBandwidth
   /// (docs/hybrid-control.md, "Default gains").

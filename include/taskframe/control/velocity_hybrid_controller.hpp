@@ -1,0 +1,86 @@
+#pragma once
+/// @file Velocity-resolved hybrid force/motion control (issue 17; docs/hybrid-control.md, "The
+/// velocity interface"): the law for arms that take joint velocities, such as the UR5e at 500 Hz
+/// (its force mode is of this kind). Per control period T, in the task frame T:
+///   motion axes  V*_i = V_d,i + K_p,i e_i + K_i,i ∫ e_i dt            (pose feedback)
+///   force axes   V*_i = K_f,i (F_d,i − F̂_i) + K_fi,i ∫ (F_d,i − F̂_i) dt (admittance)
+///   q̇* = J_o⁻¹ A V*, damped least squares near singularities (JacobianSolver).
+/// (Whitney 1977, "Force feedback control of manipulator fine motions": the damping/admittance
+/// law; Siciliano et al., Robotics, 2009, §9.4 "Force control with inner velocity loop".)
+///
+/// Kinematics, the pose errors (path progress and lateral offset) and the contact wrench
+/// estimate F̂ are the torque controller's (HybridController, run at the control period): this
+/// class adds the law on top of its state, so both interfaces measure the same way.
+///
+/// Sign: F is what the payload applies to the environment. On a plane of stiffness k at height
+/// z₀, F_z = k (z − z₀) < 0 below it, so Ḟ_z = k v_z and V = K_f (F_d − F̂) with K_f > 0 closes a
+/// negative feedback loop (the same holds for the moments with the rotational stiffness).
+
+#include "taskframe/control/hybrid_controller.hpp"
+#include "taskframe/control/jacobian_solve.hpp"
+
+namespace taskframe::control {
+
+/// The critical loop gain g_c = K_f k T of the sampled admittance loop with `delay` whole
+/// control periods between a command and its effect: the characteristic polynomial
+/// z^(d+1) − z^d + g has its roots inside the unit circle iff 0 < g < 2 sin(π / (2 (2d + 1)))
+/// (d = 0: g < 2, d = 1: g < 1, d = 2: g < 0.618; docs/hybrid-control.md, "Stability margin").
+double criticalLoopGain(int delay);
+
+/// The same with the controller's first-order wrench filter F̂_k = F̂_(k−1) + α (F_k − F̂_(k−1)):
+/// the largest g for which every root of (z − 1)(z − 1 + α) z^d + g α z lies inside the unit
+/// circle (bisection on the companion matrix's spectral radius). α = 1: criticalLoopGain(d).
+double criticalLoopGain(int delay, double filter_alpha);
+
+/// K_f per axis for the loop gain g: K_f,i = g / (k_i T) (m/(N·s), rad/(N·m·s)); the contact
+/// stiffness k_i in N/m on translations, N·m/rad on rotations (0: no contact, K_f = 0).
+Vector6d admittanceGains(const Vector6d& stiffness, double loop_gain, double period);
+
+/// The admittance gains of a task (docs/hybrid-control.md, "The velocity interface"):
+/// K_f = min(g / (k T), c dt / m) per axis — the stiffness design and the inertial bound (m_i the
+/// payload's mass, or its moment of inertia about o_T) — unless the file gives K_f; and
+/// K_fi = K_f min(ω_m, K_f k / 4) unless the file gives it.
+struct AdmittanceDesign {
+  Vector6d kf = Vector6d::Zero();
+  Vector6d kfi = Vector6d::Zero();
+};
+AdmittanceDesign designAdmittance(const task::ControllerSettings::Admittance& settings,
+                                  const Vector6d& stiffness, const Vector6d& inertia,
+                                  double period, double dt);
+
+class VelocityHybridController {
+ public:
+  /// `estimator` must run at the control period `period` (its dt) and outlive this object.
+  /// `design` the admittance gains per axis of T (designAdmittance).
+  VelocityHybridController(HybridController& estimator, const task::ControllerSettings& gains,
+                           const AdmittanceDesign& design, double period);
+
+  /// Starts from the measured state (the estimator's reset) and clears the integrals.
+  void reset(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Vector6d& sensor);
+
+  /// One control period at the sampled state: returns q̇* (rad/s). Allocation-free, no throw.
+  const Vector6d& step(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Vector6d& sensor,
+                       const AxisCommand& command);
+
+  HybridController& estimator() { return estimator_; }
+  const ControllerState& state() const { return estimator_.state(); }
+  /// V* of the last step, T coordinates.
+  const Vector6d& twistCommand() const { return twist_command_; }
+  const Vector6d& admittanceGain() const { return kf_; }
+  long dlsSteps() const { return dls_steps_; }
+
+ private:
+  HybridController& estimator_;
+  task::ControllerSettings::Admittance gains_;
+  double dls_damping_;
+  Vector6d kf_, kfi_;
+  double period_;
+  JacobianSolver solver_;
+  Vector6d twist_command_ = Vector6d::Zero();
+  Vector6d qd_command_ = Vector6d::Zero();
+  Vector6d force_integral_ = Vector6d::Zero();   // ∫ (F_d − F̂) dt, T axes
+  Vector6d motion_integral_ = Vector6d::Zero();  // ∫ e dt, W axes (fixed while T turns)
+  long dls_steps_ = 0;
+};
+
+}  // namespace taskframe::control

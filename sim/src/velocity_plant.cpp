@@ -1,0 +1,139 @@
+#include "taskframe/sim/velocity_plant.hpp"
+
+#include <BulletCollision/CollisionShapes/btSphereShape.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+
+#include <cmath>
+#include <memory>
+
+namespace taskframe::sim {
+namespace {
+
+/// Max impulse of a joint without a torque limit (N·m·s per N·m of limit), effectively none.
+constexpr double kUnlimitedTorque = 1e6;
+
+}  // namespace
+
+JointVelocityServo::JointVelocityServo(World& world, RobotBody& robot)
+    : world_(world), robot_(robot), theta_dot_(Eigen::VectorXd::Zero(robot.dof())) {
+  const double dt = world.dt();
+  // Bullet solves a joint motor only when the links it acts on are in a simulation island, and a
+  // link is only in one with a collider (measured: with a collider on the first link alone, the
+  // motors of joints 3–6 applied no impulse and those joints fell freely): every link gets a
+  // collider that collides with nothing (mask 0).
+  for (int j = 0; j < robot.dof(); ++j)
+    robot.attachCollider(j, std::make_unique<btSphereShape>(1e-3), Eigen::Isometry3d::Identity(),
+                         kGroupRobot, 0);
+  for (int j = 0; j < robot.dof(); ++j) {
+    const double tau_max = robot.model().bodies[j].tau_max;
+    const double limit = tau_max > 0 ? tau_max : kUnlimitedTorque;
+    auto* motor = new btMultiBodyJointMotor(robot.multiBody(), j, 0, 0.0, limit * dt);
+    motor->finalizeMultiDof();
+    world.dynamicsWorld().addMultiBodyConstraint(motor);
+    motors_.push_back(motor);
+  }
+}
+
+JointVelocityServo::~JointVelocityServo() {
+  for (btMultiBodyJointMotor* motor : motors_) {
+    world_.dynamicsWorld().removeMultiBodyConstraint(motor);
+    delete motor;
+  }
+}
+
+void JointVelocityServo::setTargets(const Eigen::VectorXd& qd) {
+  // Bullet's joints integrate θ = A q (docs: RobotBody, "Coordinates").
+  theta_dot_.noalias() = robot_.model().theta_from_q * qd;
+  for (std::size_t j = 0; j < motors_.size(); ++j) motors_[j]->setVelocityTarget(theta_dot_[j]);
+}
+
+control::Vector6d contactStiffness(const task::HybridTask& task) {
+  const task::SceneSettings& scene = task.settings.scene;
+  const double k = scene.plane.stiffness.value_or(task.settings.controller.admittance.rigid_stiffness);
+  const double r = scene.payload.radius - scene.base_ring.sphere_radius;
+  control::Vector6d stiffness = control::Vector6d::Zero();
+  stiffness[2] = k;
+  stiffness[3] = stiffness[4] = 0.5 * k * r * r;
+  if (scene.hole || scene.crank) {
+    // Rigid walls or a hinge: the same nominal stiffness on every translation, its moment over
+    // the payload's radius on the rotations (no derivation: a default to start from).
+    stiffness.head<3>().setConstant(k);
+    stiffness.tail<3>().setConstant(0.5 * k * r * r);
+  }
+  return stiffness;
+}
+
+control::Vector6d payloadInertia(const task::HybridTask& task) {
+  const task::SceneSettings::Payload& p = task.settings.scene.payload;
+  const double m = p.mass, r = p.radius, h = p.height;
+  // Solid cylinder about its centre: m (3r² + h²)/12 across, m r²/2 along the axis; the task
+  // origin on the base face is h/2 from the centre along the axis (Steiner).
+  const double across = m * (3 * r * r + h * h) / 12.0 + m * 0.25 * h * h;
+  control::Vector6d inertia;
+  inertia << m, m, m, across, across, 0.5 * m * r * r;
+  return inertia;
+}
+
+namespace {
+
+control::AdmittanceDesign admittanceFor(const task::HybridTask& task, double period) {
+  return control::designAdmittance(task.settings.controller.admittance, contactStiffness(task),
+                                   payloadInertia(task), period, task.settings.sim.dt);
+}
+
+int controlSteps(const task::HybridTask& task) {
+  const task::ControllerSettings& c = task.settings.controller;
+  if (!c.rate) return 1;
+  return std::max(1, static_cast<int>(std::lround(1.0 / (*c.rate * task.settings.sim.dt))));
+}
+
+}  // namespace
+
+double controlPeriod(const task::HybridTask& task) {
+  if (task.settings.controller.interface != task::ControllerSettings::Interface::kVelocity)
+    return task.settings.sim.dt;
+  return controlSteps(task) * task.settings.sim.dt;
+}
+
+VelocityInterface::VelocityInterface(World& world, RobotBody& robot,
+                                     control::HybridController& estimator,
+                                     const task::HybridTask& task)
+    : servo_(world, robot),
+      controller_(estimator, task.settings.controller,
+                  admittanceFor(task, controlSteps(task) * task.settings.sim.dt),
+                  controlSteps(task) * task.settings.sim.dt),
+      steps_per_period_(controlSteps(task)),
+      period_(steps_per_period_ * task.settings.sim.dt),
+      delay_(task.settings.controller.servo_delay),
+      applied_(Eigen::VectorXd::Zero(robot.dof())) {
+  for (auto& c : queue_) c.setZero();
+}
+
+void VelocityInterface::reset(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                              const control::Vector6d& sensor) {
+  controller_.reset(q, qd, sensor);
+  for (auto& c : queue_) c.setZero();
+  ticks_ = 0;
+  applied_.setZero();
+}
+
+void VelocityInterface::step(long step, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                             const control::Vector6d& sensor,
+                             const control::AxisCommand& command) {
+  if (step % steps_per_period_ != 0) return;  // the servo holds the command within the period
+  const int size = static_cast<int>(queue_.size());
+  queue_[ticks_ % size] = controller_.step(q, qd, sensor, command);
+  // The command of `delay` periods ago reaches the motors now (zero before the first).
+  const long due = ticks_ - delay_;
+  if (due >= 0) {
+    applied_ = queue_[due % size];
+  } else {
+    applied_.setZero();
+  }
+  ++ticks_;
+  servo_.setTargets(applied_);
+}
+
+}  // namespace taskframe::sim
