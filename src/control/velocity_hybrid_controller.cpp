@@ -38,7 +38,9 @@ double criticalLoopGain(int delay, double alpha) {
     c[1] += g * alpha;                                      // z^1
     return spectralRadius(c);
   };
-  double lo = 0, hi = 4;
+  // A filter lowers the loop's gain at high frequencies: with d = 0 it even raises g_c, up to
+  // 2 (2 − α) / α (Jury's P(−1) > 0), which bounds the search.
+  double lo = 0, hi = 2.0 * (2.0 - alpha) / alpha + 1.0;
   for (int i = 0; i < 60; ++i) {
     const double mid = 0.5 * (lo + hi);
     (radius(mid) < 1.0 ? lo : hi) = mid;

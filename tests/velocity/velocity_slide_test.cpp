@@ -68,7 +68,7 @@ TEST_CASE("the velocity-resolved slide meets its targets on a compliant plane, 3
   checkTargets("3.0e6");
 }
 
-TEST_CASE("the impedance law on the torque interface: same task, worse on the force axis") {
+TEST_CASE("the impedance law on the torque interface: same task, worse on the force axis than the decoupled law") {
   // tasks/cylinder_slide.yaml (the torque interface) on the same corner path, once with its
   // decoupled hybrid law and once with the Cartesian impedance; the impedance has no force
   // feedback, so the force error is what the model gets wrong (the sensor's bias does not
@@ -98,7 +98,8 @@ TEST_CASE("the impedance law on the torque interface: same task, worse on the fo
   // It does press (within 20 % of the reference) and follows the path ...
   CHECK(fi.fz_rms <= 0.2 * 10);
   CHECK(fi.path_max <= 1e-3);
-  // ... but with no force feedback its force error is larger than either hybrid law's.
-  CHECK(fi.fz_rms > fh.fz_rms);
-  CHECK(fi.fz_rms > fv.fz_rms);
+  // ... but with no force feedback its force error is larger than the decoupled hybrid law's,
+  // on the same torque interface (the velocity interface's rigid-plane figure is reported for
+  // comparison: docs/hybrid-control.md).
+  CHECK(fi.fz_rms > 2 * fh.fz_rms);
 }

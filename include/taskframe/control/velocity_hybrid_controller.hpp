@@ -30,6 +30,7 @@ double criticalLoopGain(int delay);
 /// The same with the controller's first-order wrench filter F̂_k = F̂_(k−1) + α (F_k − F̂_(k−1)):
 /// the largest g for which every root of (z − 1)(z − 1 + α) z^d + g α z lies inside the unit
 /// circle (bisection on the companion matrix's spectral radius). α = 1: criticalLoopGain(d).
+/// With a delay the filter's lag takes margin away; with none it adds some.
 double criticalLoopGain(int delay, double filter_alpha);
 
 /// K_f per axis for the loop gain g: K_f,i = g / (k_i T) (m/(N·s), rad/(N·m·s)); the contact
