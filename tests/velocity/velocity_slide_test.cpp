@@ -4,6 +4,8 @@
 // body's pose), never on the controller's estimate; and the impedance law on the torque
 // interface for comparison.
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <string>
 
 #include "velocity_fixture.hpp"
 
@@ -36,6 +38,25 @@ Figures runVelocity(const char* stiffness) {
   for (std::size_t r = 0; r < run.log.rows(); ++r)
     qd_max = std::max(qd_max, std::abs(run.log.at(r, c)));
   CHECK(qd_max > 0.01);
+  const double k = stiffness ? std::stod(stiffness) : 0.0;
+  if (k > 0 && k <= 1e5) {
+    // The plane is compliant as written (Hooke): while the force blends from its value at contact
+    // to −10 N the payload sinks by Δz = ΔF / k (F_z = k (z − z₀)), integrated from the payload
+    // body's own v_z (ground truth), against the manifolds' normal force. Measurable on soft
+    // planes only (0.3 mm at 3e4 N/m; at 3e6 N/m the 3 µm drown in the solver's own error).
+    const double t0 = slideStart(run), t1 = t0 + 0.3;
+    const int c_t = run.log.find("t"), c_vz = run.log.find("v_z"), c_fz = run.log.find("f_z_avg10ms");
+    double dz = 0, f0 = NAN, f1 = NAN;
+    for (std::size_t r = 0; r < run.log.rows(); ++r) {
+      const double t = run.log.at(r, c_t);
+      if (t <= t0 || t > t1) continue;
+      if (std::isnan(f0)) f0 = run.log.at(r, c_fz);
+      f1 = run.log.at(r, c_fz);
+      dz += run.log.at(r, c_vz) * task.settings.sim.dt;
+    }
+    INFO("sank " << dz * 1e3 << " mm while f_z went " << f0 << " → " << f1 << " N");
+    CHECK(dz == Approx((f1 - f0) / k).epsilon(0.25));
+  }
   return figures(task, run);
 }
 

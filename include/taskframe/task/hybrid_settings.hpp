@@ -114,7 +114,7 @@ struct ControllerSettings {
     std::optional<Vector6d> kfi;
     /// The dimensionless loop gain g = K_f k T that K_f is derived for when not given
     /// (stability needs g below g_c(servo delay, filter); docs/hybrid-control.md).
-    double loop_gain = 0.25;
+    double loop_gain = 0.4;
     /// N/m: the contact stiffness K_f is derived from on a rigid plane (no `scene.plane.stiffness`):
     /// the plant's measured effective stiffness (docs/hybrid-control.md).
     double rigid_stiffness = 5e6;
