@@ -230,8 +230,8 @@ const Vector6d& HybridController::step(const Eigen::VectorXd& q, const Eigen::Ve
   // The payload's acceleration over the last step, from q̇ (what the sensor saw).
   for (int i = 0; i < 6; ++i) qdd_prev_[i] = (qd[i] - qd_prev_[i]) / dt_;
   qd_prev_ = qd;
-  accel_world_ = jdot_qdot_;
-  if (joint_acceleration_in_estimate_) accel_world_.noalias() += J_ * qdd_prev_;
+  accel_world_.noalias() = J_ * qdd_prev_;
+  accel_world_ += jdot_qdot_;
 
   // Contact wrench estimate: tared, payload-compensated, low-pass filtered (in W, then to T).
   if (taring_) {

@@ -86,11 +86,7 @@ VelocityHybridController::VelocityHybridController(HybridController& estimator,
       dls_damping_(gains.dls_damping),
       kf_(design.kf),
       kfi_(design.kfi),
-      period_(period) {
-  // Under a velocity servo the joints move at constant speed between the period's jumps, where
-  // the sensor samples the wrench: the q̇ difference over T is not the payload's acceleration then.
-  estimator_.setJointAccelerationInEstimate(false);
-}
+      period_(period) {}
 
 void VelocityHybridController::reset(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                      const Vector6d& sensor) {

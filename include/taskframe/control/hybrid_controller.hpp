@@ -120,11 +120,6 @@ class HybridController {
                        const AxisCommand& command);
 
   const ControllerState& state() const { return state_; }
-  /// Whether the payload's acceleration in the wrench estimate includes J_o q̈ from the q̇
-  /// difference (default) or only J̇_o q̇, the joints at constant speed: under a velocity servo
-  /// q̇ jumps at the period's start and is constant where the sensor samples it
-  /// (docs/hybrid-control.md, "The velocity interface").
-  void setJointAccelerationInEstimate(bool on) { joint_acceleration_in_estimate_ = on; }
   /// J_o of the last step: the 6×n point Jacobian of o_T on the payload, [v; ω] in W.
   const Matrix6d& jacobian() const { return J_; }
   /// Steps in which damped least squares was active since reset.
@@ -178,7 +173,6 @@ class HybridController {
   Vector6d bias_sum_ = Vector6d::Zero();
   long bias_count_ = 0;
   bool taring_ = false;
-  bool joint_acceleration_in_estimate_ = true;
   double s_hint_ = 0;
   long dls_steps_ = 0;
   ControllerState state_;
