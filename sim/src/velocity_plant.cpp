@@ -51,7 +51,8 @@ void JointVelocityServo::setTargets(const Eigen::VectorXd& qd) {
 
 control::Vector6d contactStiffness(const task::HybridTask& task) {
   const task::SceneSettings& scene = task.settings.scene;
-  const double k = scene.plane.stiffness.value_or(task.settings.controller.admittance.rigid_stiffness);
+  const double k =
+      scene.plane.stiffness.value_or(task.settings.controller.admittance.rigid_stiffness);
   const double r = scene.payload.radius - scene.base_ring.sphere_radius;
   control::Vector6d stiffness = control::Vector6d::Zero();
   stiffness[2] = k;
@@ -120,8 +121,7 @@ void VelocityInterface::reset(const Eigen::VectorXd& q, const Eigen::VectorXd& q
 }
 
 void VelocityInterface::step(long step, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                             const control::Vector6d& sensor,
-                             const control::AxisCommand& command) {
+                             const control::Vector6d& sensor, const control::AxisCommand& command) {
   if (step % steps_per_period_ != 0) return;  // the servo holds the command within the period
   const int size = static_cast<int>(queue_.size());
   queue_[ticks_ % size] = controller_.step(q, qd, sensor, command);

@@ -33,9 +33,9 @@ double criticalLoopGain(int delay, double alpha) {
   const double beta = 1.0 - alpha;
   auto radius = [&](double g) {
     Eigen::VectorXd c = Eigen::VectorXd::Zero(delay + 2);  // coefficients of z^0 … z^(d+1)
-    c[delay] += beta;                                       // z^d
-    c[delay + 1] += -(1.0 + beta);                          // z^(d+1)
-    c[1] += g * alpha;                                      // z^1
+    c[delay] += beta;                                      // z^d
+    c[delay + 1] += -(1.0 + beta);                         // z^(d+1)
+    c[1] += g * alpha;                                     // z^1
     return spectralRadius(c);
   };
   // A filter lowers the loop's gain at high frequencies: with d = 0 it even raises g_c, up to
@@ -55,8 +55,8 @@ Vector6d admittanceGains(const Vector6d& stiffness, double loop_gain, double per
 }
 
 AdmittanceDesign designAdmittance(const task::ControllerSettings::Admittance& settings,
-                                  const Vector6d& stiffness, const Vector6d& inertia,
-                                  double period, double dt) {
+                                  const Vector6d& stiffness, const Vector6d& inertia, double period,
+                                  double dt) {
   AdmittanceDesign d;
   if (settings.kf) {
     d.kf = *settings.kf;
@@ -99,8 +99,7 @@ void VelocityHybridController::reset(const Eigen::VectorXd& q, const Eigen::Vect
 }
 
 const Vector6d& VelocityHybridController::step(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                                               const Vector6d& sensor,
-                                               const AxisCommand& command) {
+                                               const Vector6d& sensor, const AxisCommand& command) {
   // The estimator's step: kinematics, pose errors e_T on the motion axes (zero on the force
   // axes), the tared, compensated and filtered wrench F̂_T. Its torque is not used.
   estimator_.step(q, qd, sensor, command);

@@ -134,10 +134,10 @@ void readModel(const yaml::Reader& r, const YAML::Node& node, ControllerSettings
 
 ControllerSettings readController(const yaml::Reader& r, const YAML::Node& node) {
   ControllerSettings c;
-  r.expectKeys(node, "controller",
-               {"law", "motion", "force", "force_filter_hz", "dls_damping",
-                "disturbance_compensation", "disturbance_filter_hz", "model", "interface", "rate",
-                "servo_delay", "admittance"});
+  r.expectKeys(
+      node, "controller",
+      {"law", "motion", "force", "force_filter_hz", "dls_damping", "disturbance_compensation",
+       "disturbance_filter_hz", "model", "interface", "rate", "servo_delay", "admittance"});
   if (auto v = r.optional(node, "law")) {
     const std::string law =
         r.choice(*v, "controller law", {"decoupled", "raibert-craig", "impedance", "admittance"});

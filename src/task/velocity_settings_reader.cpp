@@ -51,7 +51,8 @@ void readVelocityInterface(const yaml::Reader& r, const YAML::Node& node, Contro
     }
   }
   if (auto a = r.optional(node, "admittance")) {
-    r.expectKeys(*a, "controller.admittance", {"kp", "ki", "kf", "kfi", "loop_gain", "inertial_margin"});
+    r.expectKeys(*a, "controller.admittance",
+                 {"kp", "ki", "kf", "kfi", "loop_gain", "inertial_margin"});
     ControllerSettings::Admittance& g = c.admittance;
     if (auto v = r.optional(*a, "kp")) g.motion_kp = axisGains(r, *v, "admittance kp");
     if (auto v = r.optional(*a, "ki")) g.motion_ki = axisGains(r, *v, "admittance ki");
@@ -95,7 +96,8 @@ void checkVelocityInterface(const yaml::Reader& r, const YAML::Node& root,
       r.fail(*law, m.str());
     }
     if (!velocity && admittance)
-      r.fail(*law, "controller law admittance commands joint velocities: it needs interface velocity");
+      r.fail(*law,
+             "controller law admittance commands joint velocities: it needs interface velocity");
   }
   if (!velocity) {
     for (const char* key : {"rate", "servo_delay", "admittance"}) {
@@ -113,8 +115,9 @@ void checkVelocityInterface(const yaml::Reader& r, const YAML::Node& root,
     const double whole = std::round(m);
     if (whole < 1 || std::abs(m - whole) > 1e-6 * whole) {
       std::ostringstream o;
-      o << "controller rate " << *c.rate << " Hz does not divide the physics rate 1/dt = "
-        << 1.0 / s.sim.dt << " Hz (1/(rate·dt) = " << m << " must be a whole number >= 1)";
+      o << "controller rate " << *c.rate
+        << " Hz does not divide the physics rate 1/dt = " << 1.0 / s.sim.dt
+        << " Hz (1/(rate·dt) = " << m << " must be a whole number >= 1)";
       r.fail(*v, o.str());
     }
   }

@@ -20,7 +20,6 @@ void readPlaneCompliance(const yaml::Reader& r, const YAML::Node& plane, SceneSe
 /// Refuses combinations that make no sense (a law of the other interface, a rate that does not
 /// divide 1/dt, velocity-interface keys on the torque interface, a compliant plane in a scene
 /// without one), each at the key's position.
-void checkVelocityInterface(const yaml::Reader& r, const YAML::Node& root,
-                            const HybridSettings& s);
+void checkVelocityInterface(const yaml::Reader& r, const YAML::Node& root, const HybridSettings& s);
 
 }  // namespace taskframe::task

@@ -66,8 +66,10 @@ task::HybridTask marginTask(const char* stiffness, double g) {
     controller << "controller: {interface: velocity, rate: 500, servo_delay: 1, "
                << "force_filter_hz: 1.0e7, admittance: {loop_gain: " << g << "}}";
     std::string t = replaced(s, "plane: {height: 0.0, friction: 0.0}", plane.str());
-    t = replaced(t, "controller: {interface: velocity, rate: 500, servo_delay: 1}", controller.str());
-    t = replaced(t, "noise: {force_sd: 0.05, torque_sd: 0.002}", "noise: {force_sd: 0, torque_sd: 0}");
+    t = replaced(t, "controller: {interface: velocity, rate: 500, servo_delay: 1}",
+                 controller.str());
+    t = replaced(t, "noise: {force_sd: 0.05, torque_sd: 0.002}",
+                 "noise: {force_sd: 0, torque_sd: 0}");
     t = replaced(t, "bias: [0.3, -0.2, 0.5, 0.01, -0.01, 0.005]", "bias: [0, 0, 0, 0, 0, 0]");
     return replaced(t, kCornerPath, "[[0.45, 0.0], [0.45, 0.1]]");
   });

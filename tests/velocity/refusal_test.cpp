@@ -18,7 +18,10 @@ struct Outcome {
 };
 
 Outcome invoke(const std::string& verb, const std::filesystem::path& file) {
-  const std::filesystem::path dir = file.parent_path();
+  // Outputs go to a temporary folder of their own, never next to a shipped file.
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "taskframe_velocity_refusal" / file.stem();
+  std::filesystem::create_directories(dir);
   const std::filesystem::path err = dir / "stderr";
   std::ostringstream command;
   command << TASKFRAME_BINARY << " " << verb << " " << file.string();

@@ -22,9 +22,8 @@ std::string withStiffness(const std::string& text, const char* stiffness) {
 }
 
 Figures runVelocity(const char* stiffness) {
-  const task::HybridTask task = velocityTask([&](const std::string& s) {
-    return stiffness ? withStiffness(s, stiffness) : s;
-  });
+  const task::HybridTask task = velocityTask(
+      [&](const std::string& s) { return stiffness ? withStiffness(s, stiffness) : s; });
   REQUIRE(task.settings.controller.interface == task::ControllerSettings::Interface::kVelocity);
   const sim::HybridRunResult run = sim::runHybrid(task, shortOptions(-1));
   REQUIRE_FALSE(run.unreachable);
@@ -45,7 +44,8 @@ Figures runVelocity(const char* stiffness) {
     // body's own v_z (ground truth), against the manifolds' normal force. Measurable on soft
     // planes only (0.3 mm at 3e4 N/m; at 3e6 N/m the 3 µm drown in the solver's own error).
     const double t0 = slideStart(run), t1 = t0 + 0.3;
-    const int c_t = run.log.find("t"), c_vz = run.log.find("v_z"), c_fz = run.log.find("f_z_avg10ms");
+    const int c_t = run.log.find("t"), c_vz = run.log.find("v_z"),
+              c_fz = run.log.find("f_z_avg10ms");
     double dz = 0, f0 = NAN, f1 = NAN;
     for (std::size_t r = 0; r < run.log.rows(); ++r) {
       const double t = run.log.at(r, c_t);
@@ -89,7 +89,9 @@ TEST_CASE("the velocity-resolved slide meets its targets on a compliant plane, 3
   checkTargets("3.0e6");
 }
 
-TEST_CASE("the impedance law on the torque interface: same task, worse on the force axis than the decoupled law") {
+TEST_CASE(
+    "the impedance law on the torque interface: same task, worse on the force axis than the "
+    "decoupled law") {
   // tasks/cylinder_slide.yaml (the torque interface) on the same corner path, once with its
   // decoupled hybrid law and once with the Cartesian impedance; the impedance has no force
   // feedback, so the force error is what the model gets wrong (the sensor's bias does not
@@ -102,7 +104,8 @@ TEST_CASE("the impedance law on the torque interface: same task, worse on the fo
     std::ostringstream edited;
     edited << text.substr(0, a) << "points: " << kCornerPath << text.substr(b + 2);
     text = edited.str();
-    if (!controller.empty()) text = replaced(text, "sensor: {bias:", controller + "\nsensor: {bias:");
+    if (!controller.empty())
+      text = replaced(text, "sensor: {bias:", controller + "\nsensor: {bias:");
     return parse(text, file);
   };
   const task::HybridTask hybrid = onCorner("");

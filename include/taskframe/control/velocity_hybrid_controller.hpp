@@ -46,8 +46,8 @@ struct AdmittanceDesign {
   Vector6d kfi = Vector6d::Zero();
 };
 AdmittanceDesign designAdmittance(const task::ControllerSettings::Admittance& settings,
-                                  const Vector6d& stiffness, const Vector6d& inertia,
-                                  double period, double dt);
+                                  const Vector6d& stiffness, const Vector6d& inertia, double period,
+                                  double dt);
 
 class VelocityHybridController {
  public:

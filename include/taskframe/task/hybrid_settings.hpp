@@ -115,8 +115,8 @@ struct ControllerSettings {
     /// The dimensionless loop gain g = K_f k T that K_f is derived for when not given
     /// (stability needs g below g_c(servo delay, filter); docs/hybrid-control.md).
     double loop_gain = 0.4;
-    /// N/m: the contact stiffness K_f is derived from on a rigid plane (no `scene.plane.stiffness`):
-    /// the plant's measured effective stiffness (docs/hybrid-control.md).
+    /// N/m: the contact stiffness K_f is derived from on a rigid plane (no
+    /// `scene.plane.stiffness`): the plant's measured effective stiffness (docs/hybrid-control.md).
     double rigid_stiffness = 5e6;
     /// The inertial bound K_f,i ≤ inertial_margin · dt / m_i (m_i the payload's mass or moment
     /// of inertia about o_T): a velocity step Δv that the servo makes within a physics step dt

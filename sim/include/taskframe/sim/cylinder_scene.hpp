@@ -34,9 +34,6 @@ namespace taskframe::sim {
 struct CylinderSceneOptions {
   double plane_height = 0;    ///< m, world z of the plane
   double plane_friction = 0;  ///< Coulomb coefficient of the plane (Bullet multiplies both)
-  /// N/m and N·s/m of the whole base on the plane (0: rigid); Bullet's contact stiffness and
-  /// damping, shared equally by the ring's points.
-  double plane_stiffness = 0, plane_damping = 0;
   double radius = 0.04;       ///< m
   double height = 0.12;       ///< m
   double mass = 0.8;          ///< kg
@@ -58,6 +55,9 @@ struct CylinderSceneOptions {
   };
   std::optional<Hole> hole;
   std::optional<Crank> crank;
+  /// N/m and N·s/m of the whole base on the plane (0: rigid); Bullet's contact stiffness and
+  /// damping, shared equally by the ring's points.
+  double plane_stiffness = 0, plane_damping = 0;
 };
 
 class CylinderScene {
