@@ -2,7 +2,8 @@
 # joint velocities at 500 Hz with one control period of servo delay, and a wrist force/torque
 # sensor. The law is velocity-resolved: on the motion axes the reference twist plus pose feedback,
 # on the force axes (f_z, m_x, m_y) an admittance v = K_f (F_d - F), K_f derived from the contact
-# stiffness for a loop gain K_f k T = 0.4 (docs/hybrid-control.md, "The velocity interface").
+# stiffness for a loop gain K_f k T = 0.4, 2.5 below the critical gain with one period of delay
+# (docs/hybrid-control.md, "The velocity interface").
 # The same task, the same targets: f_z rms within 5 % of |f_z| = 10 N, path error within 1 mm.
 kind: hybrid
 name: cylinder-slide-velocity

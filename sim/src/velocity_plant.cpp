@@ -81,7 +81,8 @@ namespace {
 
 control::AdmittanceDesign admittanceFor(const task::HybridTask& task, double period) {
   return control::designAdmittance(task.settings.controller.admittance, contactStiffness(task),
-                                   payloadInertia(task), period, task.settings.sim.dt);
+                                   payloadInertia(task), period, task.settings.sim.dt,
+                                   task.settings.controller.servo_delay);
 }
 
 int controlSteps(const task::HybridTask& task) {

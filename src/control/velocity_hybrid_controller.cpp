@@ -56,12 +56,15 @@ Vector6d admittanceGains(const Vector6d& stiffness, double loop_gain, double per
 
 AdmittanceDesign designAdmittance(const task::ControllerSettings::Admittance& settings,
                                   const Vector6d& stiffness, const Vector6d& inertia, double period,
-                                  double dt) {
+                                  double dt, int delay) {
   AdmittanceDesign d;
   if (settings.kf) {
     d.kf = *settings.kf;
   } else {
-    d.kf = admittanceGains(stiffness, settings.loop_gain, period);
+    // g = g_c(d) / margin: the same margin whatever the servo delay.
+    const double g = settings.loop_gain.value_or(criticalLoopGain(delay) /
+                                                 task::ControllerSettings::Admittance::kGainMargin);
+    d.kf = admittanceGains(stiffness, g, period);
     for (int i = 0; i < 6; ++i)
       if (inertia[i] > 0) d.kf[i] = std::min(d.kf[i], settings.inertial_margin * dt / inertia[i]);
   }

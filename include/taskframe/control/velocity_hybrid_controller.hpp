@@ -38,7 +38,8 @@ double criticalLoopGain(int delay, double filter_alpha);
 Vector6d admittanceGains(const Vector6d& stiffness, double loop_gain, double period);
 
 /// The admittance gains of a task (docs/hybrid-control.md, "The velocity interface"):
-/// K_f = min(g / (k T), c dt / m) per axis — the stiffness design and the inertial bound (m_i the
+/// K_f = min(g / (k T), c dt / m) per axis, g = g_c(delay) / 2.5 unless the file gives it — the
+/// stiffness design and the inertial bound (m_i the
 /// payload's mass, or its moment of inertia about o_T) — unless the file gives K_f; and
 /// K_fi = K_f min(ω_m, K_f k / 4) unless the file gives it.
 struct AdmittanceDesign {
@@ -47,7 +48,7 @@ struct AdmittanceDesign {
 };
 AdmittanceDesign designAdmittance(const task::ControllerSettings::Admittance& settings,
                                   const Vector6d& stiffness, const Vector6d& inertia, double period,
-                                  double dt);
+                                  double dt, int delay);
 
 class VelocityHybridController {
  public:

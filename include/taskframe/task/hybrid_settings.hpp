@@ -113,8 +113,10 @@ struct ControllerSettings {
     /// and ω_m = kMotionBandwidth: the PI's zero a factor 4 below the crossover.
     std::optional<Vector6d> kfi;
     /// The dimensionless loop gain g = K_f k T that K_f is derived for when not given
-    /// (stability needs g below g_c(servo delay, filter); docs/hybrid-control.md).
-    double loop_gain = 0.4;
+    /// (stability needs g below g_c(servo delay); docs/hybrid-control.md). Unset:
+    /// g_c(servo_delay) / kGainMargin, 0.4 with one period of delay.
+    std::optional<double> loop_gain;
+    static constexpr double kGainMargin = 2.5;
     /// N/m: the contact stiffness K_f is derived from on a rigid plane (no
     /// `scene.plane.stiffness`): the plant's measured effective stiffness (docs/hybrid-control.md).
     double rigid_stiffness = 5e6;
