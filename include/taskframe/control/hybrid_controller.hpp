@@ -18,6 +18,7 @@
 #include <Eigen/LU>
 #include <array>
 
+#include "taskframe/control/jacobian_solve.hpp"
 #include "taskframe/model/payload.hpp"
 #include "taskframe/model/robot_model.hpp"
 #include "taskframe/model/workspace.hpp"
@@ -121,6 +122,8 @@ class HybridController {
                        const AxisCommand& command);
 
   const ControllerState& state() const { return state_; }
+  /// J_o of the last step: the 6×n point Jacobian of o_T on the payload, [v; ω] in W.
+  const Matrix6d& jacobian() const { return J_; }
   /// Steps in which damped least squares was active since reset.
   long dlsSteps() const { return dls_steps_; }
 
@@ -160,9 +163,7 @@ class HybridController {
   // Per-step scratch and state (fixed size: no allocation).
   Matrix6d J_, M_;
   Vector6d n_, jdot_qdot_, twist_world_, qdd_, qdd_prev_, qd_prev_, tau_, accel_world_;
-  Eigen::PartialPivLU<Matrix6d> lu_;
-  Eigen::LLT<Matrix6d> llt_;
-  Vector6d singular_vector_;  // right singular vector estimate of σ_min
+  JacobianSolver solver_;  // J_o⁻¹ with damped least squares near singularities
   Eigen::Vector3d p_desired_;
   Eigen::Matrix3d R_desired_;
   Vector6d integral_ = Vector6d::Zero();               // ∫ (F_d − F̂) dt, T axes

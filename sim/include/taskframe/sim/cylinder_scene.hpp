@@ -61,6 +61,9 @@ struct CylinderSceneOptions {
   };
   std::optional<Hole> hole;
   std::optional<Crank> crank;
+  /// N/m and N·s/m of the whole base on the plane (0: rigid); Bullet's contact stiffness and
+  /// damping, shared equally by the ring's points.
+  double plane_stiffness = 0, plane_damping = 0;
 };
 
 class CylinderScene {
