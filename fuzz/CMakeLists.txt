@@ -4,7 +4,7 @@
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "TASKFRAME_FUZZ needs clang (libFuzzer): configure with CXX=clang++-14")
 endif()
-set(fuzz_targets robot hybrid kinematic time-scaling regulation campaign csv)
+set(fuzz_targets robot hybrid kinematic time-scaling regulation campaign csv urdf)
 foreach(target ${fuzz_targets})
   string(REPLACE "-" "_" name ${target})
   add_executable(fuzz_${name} fuzz_target.cpp fuzz_entry.cpp)

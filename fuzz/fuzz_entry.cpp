@@ -6,6 +6,7 @@
 #include "taskframe/campaign/campaign_reader.hpp"
 #include "taskframe/control/regulation_task_reader.hpp"
 #include "taskframe/model/robot_reader.hpp"
+#include "taskframe/model/urdf_reader.hpp"
 #include "taskframe/redundancy/kinematic_task_reader.hpp"
 #include "taskframe/task/hybrid_task_reader.hpp"
 #include "taskframe/timing/time_scaling_task_reader.hpp"
@@ -22,6 +23,7 @@ constexpr std::pair<std::string_view, Target> kTargets[] = {
     {"regulation", Target::kRegulation},
     {"campaign", Target::kCampaign},
     {"csv", Target::kCsv},
+    {"urdf", Target::kUrdf},
 };
 
 /// The input as a file of tasks/: relative paths in it (robot files) resolve there.
@@ -36,6 +38,10 @@ void read(Target target, const std::string& text) {
     std::vector<double> times;
     std::vector<Eigen::VectorXd> samples;
     timing::readTrajectoryCsv(in, "fuzz-input.csv", 2, times, samples);
+    return;
+  }
+  if (target == Target::kUrdf) {
+    (void)model::readUrdfString(text, "fuzz-input.urdf");
     return;
   }
   const yaml::Reader reader = readerOf(text);
@@ -59,6 +65,7 @@ void read(Target target, const std::string& text) {
       (void)campaign::readCampaign(reader);
       break;
     case Target::kCsv:
+    case Target::kUrdf:
       break;
   }
 }

@@ -11,7 +11,16 @@
 namespace taskframe::fuzz {
 
 /// The readers under fuzzing; each name is also its folder under tests/fuzz/inputs/.
-enum class Target { kRobot, kHybrid, kKinematic, kTimeScaling, kRegulation, kCampaign, kCsv };
+enum class Target {
+  kRobot,
+  kHybrid,
+  kKinematic,
+  kTimeScaling,
+  kRegulation,
+  kCampaign,
+  kCsv,
+  kUrdf,
+};
 
 /// The target of a name (`robot`, `hybrid`, …); false when there is none.
 bool targetNamed(std::string_view name, Target& target);

@@ -12,7 +12,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-600}
 shift || true
 targets=("$@")
-((${#targets[@]})) || targets=(robot hybrid kinematic time-scaling regulation campaign csv)
+((${#targets[@]})) || targets=(robot hybrid kinematic time-scaling regulation campaign csv urdf)
 
 need=()
 for p in clang-14 libfuzzer-14-dev libclang-rt-14-dev; do
@@ -72,6 +72,7 @@ for t in "${targets[@]}"; do
     [[ $(kind_of "$f") == "$t" ]] && cp "$f" "$corpus/"
   done
   [[ $t == robot ]] && cp tasks/robots/*.yaml "$corpus/"
+  [[ $t == urdf ]] && cp tasks/robots/*.urdf tests/dynamics/data/*.urdf "$corpus/"
   [[ -d tests/fuzz/inputs/$t ]] && cp tests/fuzz/inputs/"$t"/* "$corpus/" 2>/dev/null || true
   [[ $t == csv ]] && printf 't,q1,q2\n0,0,0\n1,0.5,-0.5\n' >"$corpus/seed.csv"
   log=$build/fuzz-$t.log
