@@ -126,6 +126,19 @@ int addEnvironmentReplay(ReplayRecorder& replay, const CylinderSceneOptions& opt
   return -1;
 }
 
+/// Joint seeds for the start pose: the caller's, or for a six-joint arm a tool-down pose and the
+/// same with the base turned half a turn (the other shoulder side), turned with the base's yaw.
+std::vector<Eigen::VectorXd> startSeeds(int dof, const HybridRunOptions& options) {
+  if (options.q_seed.size() == dof) return {options.q_seed};
+  Eigen::VectorXd seed = Eigen::VectorXd::Zero(dof);
+  if (dof == 6) seed << 0, -kPi / 2, kPi / 2, -kPi / 2, -kPi / 2, 0;
+  const Eigen::Matrix3d& Rb = options.T_world_base.linear();
+  seed[0] += std::atan2(Rb(1, 0), Rb(0, 0));
+  Eigen::VectorXd turned = seed;
+  turned[0] += kPi;
+  return {seed, turned};
+}
+
 /// The scene's options from the task: the payload, the plane, the hole or the crank.
 CylinderSceneOptions sceneOptions(const task::HybridTask& task) {
   const task::SceneSettings& scene = task.settings.scene;
@@ -221,25 +234,11 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   base_frame.p_joint = T_joint_payload * p_payload_base;
   base_frame.R_joint = T_joint_payload.linear();
   const Eigen::Isometry3d T_start = startPose(task, options.start_clearance);
-  // Start seeds: the caller's, or for a six-joint arm a tool-down pose and the same with the base
-  // turned half a turn (the other shoulder side). The first that reaches the pose without a link
-  // in the environment wins.
+  // The first seed that reaches the pose without a link in the environment wins.
   CylinderSceneOptions scene_options = sceneOptions(task);
-  std::vector<Eigen::VectorXd> seeds;
-  if (options.q_seed.size() == task.robot.dof()) {
-    seeds.push_back(options.q_seed);
-  } else {
-    Eigen::VectorXd seed = Eigen::VectorXd::Zero(task.robot.dof());
-    if (task.robot.dof() == 6) seed << 0, -kPi / 2, kPi / 2, -kPi / 2, -kPi / 2, 0;
-    const Eigen::Matrix3d& Rb = options.T_world_base.linear();
-    seed[0] += std::atan2(Rb(1, 0), Rb(0, 0));
-    seeds.push_back(seed);
-    seed[0] += kPi;
-    seeds.push_back(seed);
-  }
   control::IkSolution start;
   int colliding_link = -1;
-  for (const Eigen::VectorXd& seed : seeds) {
+  for (const Eigen::VectorXd& seed : startSeeds(task.robot.dof(), options)) {
     start = control::solveFramePose(arm_world, base_frame, T_start, seed);
     if (!start.converged) continue;
     colliding_link = startCollision(arm_world, scene_options, start.q, dt);
