@@ -175,6 +175,11 @@ TEST_CASE("URDF robots: M, RNEA, g, c, FK and Jacobians equal KDL's (kdl_parser)
   }
 }
 
+// Not under AddressSanitizer: there Eigen allocates dynamic matrices with its own aligned
+// malloc (it does not rely on glibc's alignment when __SANITIZE_ADDRESS__ is defined), while
+// Debian's libdart, built without the sanitizer, returns vectors allocated by plain malloc; our
+// code freeing them is then a heap-buffer-overflow that is not ours. The Release build runs it.
+#ifndef __SANITIZE_ADDRESS__
 TEST_CASE("URDF robots: M, Coriolis + gravity forces and inverse dynamics equal DART's",
           "[dynamics][dart][urdf]") {
   for (const Case& c : kCases) {
@@ -215,3 +220,4 @@ TEST_CASE("URDF robots: M, Coriolis + gravity forces and inverse dynamics equal 
     }
   }
 }
+#endif  // __SANITIZE_ADDRESS__

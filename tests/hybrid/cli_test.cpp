@@ -1,4 +1,5 @@
 // The README's main command end to end: `taskframe run tasks/cylinder_slide.yaml`.
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -12,7 +13,9 @@
 namespace {
 
 int run(const std::string& args, std::string& out, std::string& err) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "taskframe_hybrid_cli";
+  // This process's own capture files: CTest runs the test cases in parallel processes.
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "taskframe_hybrid_cli" / std::to_string(::getpid());
   std::filesystem::create_directories(dir);
   const std::string o = (dir / "stdout").string(), e = (dir / "stderr").string();
   std::ostringstream command;

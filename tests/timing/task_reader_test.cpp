@@ -1,5 +1,6 @@
 // The `kind: time-scaling` reader: bad files get FILE:LINE:COL and the exact message; the CLI
 // exits 2 for them and 1 for gravity-infeasible motions.
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <catch2/catch.hpp>
@@ -37,10 +38,14 @@ struct Run {
   std::string out, err;
 };
 
+/// Runs the CLI with its outputs in a folder of this process's own (test programs run in
+/// parallel: a name from an unseeded std::rand() was the same in all of them).
 Run runCli(const std::string& args) {
-  const std::string dir = (std::filesystem::temp_directory_path() /
-                           ("taskframe_timing_cli_" + std::to_string(std::rand())))
-                              .string();
+  static int runs = 0;
+  const std::string dir =
+      (std::filesystem::temp_directory_path() /
+       ("taskframe_timing_cli_" + std::to_string(::getpid()) + "_" + std::to_string(++runs)))
+          .string();
   const std::string command = std::string(TASKFRAME_BINARY) + " " + args + " --out " + dir + " > " +
                               dir + ".out 2> " + dir + ".err";
   const int status = std::system(command.c_str());

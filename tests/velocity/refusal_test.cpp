@@ -1,5 +1,7 @@
 // Every key of the velocity interface does what it says, or `check` and `run` both refuse it
 // with FILE:LINE:COL: error: … and exit 2 (issue 17).
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
@@ -19,8 +21,11 @@ struct Outcome {
 
 Outcome invoke(const std::string& verb, const std::filesystem::path& file) {
   // Outputs go to a temporary folder of their own, never next to a shipped file.
+  // Per case and per process: every case's file is task.yaml in a folder named after the case,
+  // and test programs run in parallel.
   const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / "taskframe_velocity_refusal" / file.stem();
+      std::filesystem::temp_directory_path() / "taskframe_velocity_refusal" /
+      (file.parent_path().filename().string() + "-" + std::to_string(::getpid()) + "-" + verb);
   std::filesystem::create_directories(dir);
   const std::filesystem::path err = dir / "stderr";
   std::ostringstream command;
