@@ -202,6 +202,43 @@ ElementLines elementLines(const TiXmlDocument& doc) {
   return lines;
 }
 
+/// The joints' parent → child graph is a forest: one parent joint per link, no loop. urdfdom links
+/// a tree of shared pointers from the joints before it checks the tree: a link with two parents or
+/// a joint whose child is its own ancestor makes a cycle that it leaks when it then refuses the
+/// file (found by the URDF fuzz target). Both are refused here, naming the joint.
+void checkNoLoop(const TiXmlDocument& doc, const Where& where) {
+  std::map<std::string, std::pair<std::string, std::string>> parent_of;  // child → (link, joint)
+  const TiXmlElement* robot = doc.RootElement();
+  for (const TiXmlElement* e = robot->FirstChildElement("joint"); e;
+       e = e->NextSiblingElement("joint")) {
+    const TiXmlElement* parent = e->FirstChildElement("parent");
+    const TiXmlElement* child = e->FirstChildElement("child");
+    const char* name = e->Attribute("name");
+    if (!name || !parent || !child || !parent->Attribute("link") || !child->Attribute("link"))
+      continue;  // urdfdom reports the missing element
+    const auto [it, first] = parent_of.emplace(child->Attribute("link"),
+                                               std::make_pair(parent->Attribute("link"), name));
+    if (!first) {
+      where.failJoint(name, "invalid URDF: link " + inQuotes(it->first) +
+                                " has two parent joints, " + inQuotes(it->second.second) + " and " +
+                                inQuotes(name) + ": a tree has one");
+    }
+  }
+  for (const auto& [child, up] : parent_of) {
+    // Follow the parents from `child`; a chain longer than the number of joints is a loop.
+    std::string link = up.first;
+    for (std::size_t steps = 0; steps <= parent_of.size(); ++steps) {
+      if (link == child)
+        where.failJoint(up.second, "invalid URDF: joint " + inQuotes(up.second) +
+                                       " closes a loop: link " + inQuotes(child) +
+                                       " would be its own ancestor");
+      const auto it = parent_of.find(link);
+      if (it == parent_of.end()) break;
+      link = it->second.first;
+    }
+  }
+}
+
 /// urdfdom's model, or a SpecError with urdfdom's own message.
 urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const Where& where) {
   // console_bridge's handler is global: one parse at a time.
@@ -277,6 +314,7 @@ RobotModel readUrdfString(const std::string& xml, const std::string& file_name,
   const Where where(file_name, elementLines(doc));
 
   // 2. urdfdom's model (it checks the elements, the joint types and limits, and the tree).
+  checkNoLoop(doc, where);
   const urdf::ModelInterfaceSharedPtr urdf = parse(xml, where);
   std::vector<std::string> link_names;
   for (const auto& [name, link] : urdf->links_) {

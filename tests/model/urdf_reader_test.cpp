@@ -154,6 +154,30 @@ TEST_CASE("URDF error: broken XML: the parser's line", "[model][urdf][errors]") 
   CHECK_THAT(errorOf(xml), Contains("arm.urdf:7: error: broken XML"));
 }
 
+TEST_CASE("URDF error: a loop of joints names the joint that closes it", "[model][urdf][errors]") {
+  // j1 made to hang link1 from link2: link1 → link2 → link1.
+  std::string xml = twoJointUrdf();
+  const std::string j1_parent = "<parent link=\"base\"/><child link=\"link1\"/>";
+  xml.replace(xml.find(j1_parent), j1_parent.size(),
+              "<parent link=\"link2\"/><child link=\"link1\"/>");
+  CHECK_THAT(errorOf(xml),
+             Contains("arm.urdf:4: error: invalid URDF: joint 'j1' closes a loop: link 'link1' "
+                      "would be its own ancestor"));
+  // A joint whose child is its own parent (the URDF fuzz target's finding: urdfdom leaked it).
+  std::string self = twoJointUrdf();
+  const std::string j2_parent = "<parent link=\"link1\"/><child link=\"link2\"/>";
+  self.replace(self.find(j2_parent), j2_parent.size(),
+               "<parent link=\"link2\"/><child link=\"link2\"/>");
+  CHECK_THAT(errorOf(self), Contains("arm.urdf:12: error: invalid URDF: joint 'j2' closes a loop: "
+                                     "link 'link2' would be its own ancestor"));
+  // A link hung from two joints (the fuzz target's second finding).
+  std::string twice = twoJointUrdf();
+  const std::string tip_child = "<child link=\"tip\"/>";
+  twice.replace(twice.find(tip_child), tip_child.size(), "<child link=\"link1\"/>");
+  CHECK_THAT(errorOf(twice), Contains("invalid URDF: link 'link1' has two parent joints, 'j1' and "
+                                      "'tip_joint'"));
+}
+
 TEST_CASE("URDF error: not a robot", "[model][urdf][errors]") {
   CHECK_THAT(errorOf("<?xml version=\"1.0\"?>\n<world name=\"w\"/>\n"),
              Contains("arm.urdf:2: error: not a URDF: the root element must be <robot>"));
