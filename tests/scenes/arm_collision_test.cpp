@@ -6,33 +6,18 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "hybrid/hybrid_fixture.hpp"
+#include "scenes/scene_fixture.hpp"
 
 using namespace taskframe;
 
-namespace {
-
-task::HybridTask edited(const char* name,
-                        const std::vector<std::pair<std::string, std::string>>& edits) {
-  std::ostringstream f;
-  f << TASKFRAME_SOURCE_DIR << "/tasks/" << name;
-  std::string text = hybrid_test::readText(f.str());
-  for (const auto& [from, to] : edits) {
-    const std::size_t at = text.find(from);
-    REQUIRE(at != std::string::npos);
-    text.replace(at, from.size(), to);
-  }
-  return task::readHybridTask(yaml::Reader::fromString(text, f.str()));
-}
-
-}  // namespace
+using scene_test::editedTask;
 
 TEST_CASE("a slope that cuts through the arm at the start is refused before the run") {
   // The tilted slide with its plane turned to face the robot, 70 degrees from horizontal through
   // (0, 0, 0.05): the upper arm reaching forward from the shoulder crosses it.
   const task::HybridTask task =
-      edited("tilted_slide.yaml", {{"normal: [0, -0.25881904510252074, 0.9659258262890683]",
-                                    "normal: [-0.9396926207859084, 0, 0.3420201433256687]"}});
+      editedTask("tilted_slide.yaml", {{"normal: [0, -0.25881904510252074, 0.9659258262890683]",
+                                        "normal: [-0.9396926207859084, 0, 0.3420201433256687]"}});
   const sim::HybridRunResult run = sim::runHybrid(task);
   REQUIRE(run.unreachable);
   CHECK_THAT(*run.unreachable, Catch::Contains("puts link 'upper-arm' into the environment"));
@@ -44,8 +29,8 @@ TEST_CASE("a short peg brings the wrist onto the hole's block: the run stops the
   // + chamfer) when the flange is h = r − sqrt(r² − (R − e)²) below the top, e the peg's offset
   // from the axis: the tip is then 3 cm + h deep.
   const task::HybridTask task =
-      edited("peg_in_hole.yaml", {{"height: 0.08, mass: 0.1,", "height: 0.03, mass: 0.1,"},
-                                  {"xyz: [0, 0, 0.04]", "xyz: [0, 0, 0.015]"}});
+      editedTask("peg_in_hole.yaml", {{"height: 0.08, mass: 0.1,", "height: 0.03, mass: 0.1,"},
+                                      {"xyz: [0, 0, 0.04]", "xyz: [0, 0, 0.015]"}});
   const sim::HybridRunResult run = sim::runHybrid(task);
   REQUIRE_FALSE(run.unreachable);
   REQUIRE(run.collision_link >= 0);

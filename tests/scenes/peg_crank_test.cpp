@@ -4,46 +4,15 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "hybrid/hybrid_fixture.hpp"
+#include "scenes/scene_fixture.hpp"
 
 using namespace taskframe;
 
+using scene_test::editedTask;
+using scene_test::last;
+using scene_test::mean;
+
 namespace {
-
-std::string taskPath(const char* name) {
-  std::ostringstream f;
-  f << TASKFRAME_SOURCE_DIR << "/tasks/" << name;
-  return f.str();
-}
-
-/// The task file `name` of tasks/ with each `edits` pair (text → replacement) applied once.
-task::HybridTask editedTask(const char* name,
-                            const std::vector<std::pair<std::string, std::string>>& edits = {}) {
-  const std::string file = taskPath(name);
-  std::string text = hybrid_test::readText(file);
-  for (const auto& [from, to] : edits) {
-    const std::size_t at = text.find(from);
-    REQUIRE(at != std::string::npos);
-    text.replace(at, from.size(), to);
-  }
-  return task::readHybridTask(yaml::Reader::fromString(text, file));
-}
-
-double last(const sim::HybridLog& log, const std::string& column) {
-  REQUIRE(log.find(column) >= 0);
-  return log.at(log.rows() - 1, log.find(column));
-}
-
-double mean(const sim::HybridLog& log, const std::string& column, double t0, double t1) {
-  const int c = log.find(column), ct = log.find("t");
-  double sum = 0;
-  long n = 0;
-  for (std::size_t r = 0; r < log.rows(); ++r) {
-    const double t = log.at(r, ct);
-    if (t >= t0 && t <= t1) sum += log.at(r, c), ++n;
-  }
-  return n ? sum / n : NAN;
-}
 
 /// ∫ column dt over the whole log (rectangle rule at the log's dt).
 double integral(const sim::HybridLog& log, const std::string& column, double dt) {

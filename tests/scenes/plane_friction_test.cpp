@@ -4,40 +4,15 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "hybrid/hybrid_fixture.hpp"
+#include "scenes/scene_fixture.hpp"
 
 using namespace taskframe;
 
-namespace {
-
-std::string wipeFile() {
-  std::ostringstream f;
-  f << TASKFRAME_SOURCE_DIR << "/tasks/wipe_circle.yaml";
-  return f.str();
-}
-
-const control::PhaseRecord* phaseNamed(const sim::HybridRunResult& run, const std::string& name) {
-  for (const auto& p : run.phases)
-    if (p.name == name) return &p;
-  return nullptr;
-}
-
-/// Mean of a log column over [t0, t1].
-double mean(const sim::HybridLog& log, const std::string& column, double t0, double t1) {
-  const int c = log.find(column), ct = log.find("t");
-  double sum = 0;
-  long n = 0;
-  for (std::size_t r = 0; r < log.rows(); ++r) {
-    const double t = log.at(r, ct);
-    if (t >= t0 && t <= t1) sum += log.at(r, c), ++n;
-  }
-  return n ? sum / n : NAN;
-}
-
-}  // namespace
+using scene_test::mean;
+using scene_test::phaseNamed;
 
 TEST_CASE("the wipe runs once around its closed circle: the start is s = 0, not s = L") {
-  const task::HybridTask task = hybrid_test::taskFromFile(wipeFile());
+  const task::HybridTask task = scene_test::editedTask("wipe_circle.yaml");
   REQUIRE(task.path);
   REQUIRE(task.path->closed());
   const sim::HybridRunResult run = sim::runHybrid(task, hybrid_test::shortOptions(-1));
@@ -52,7 +27,7 @@ TEST_CASE("the wipe runs once around its closed circle: the start is s = 0, not 
 }
 
 TEST_CASE("a sliding pad meets Coulomb friction: mu |f_z| against the slip, none across it") {
-  const task::HybridTask task = hybrid_test::taskFromFile(wipeFile());
+  const task::HybridTask task = scene_test::editedTask("wipe_circle.yaml");
   const double mu = task.settings.scene.plane.friction;
   REQUIRE(mu == 0.3);
   const sim::HybridRunResult run = sim::runHybrid(task, hybrid_test::shortOptions(4.0));

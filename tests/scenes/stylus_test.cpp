@@ -2,22 +2,14 @@
 // and a variant; a point contact needs a sphere payload.
 #include <catch2/catch.hpp>
 
-#include "hybrid/hybrid_fixture.hpp"
+#include "scenes/scene_fixture.hpp"
 
 using namespace taskframe;
 
 namespace {
 
-task::HybridTask stylusTask(const std::vector<std::pair<std::string, std::string>>& edits = {}) {
-  std::ostringstream f;
-  f << TASKFRAME_SOURCE_DIR << "/tasks/stylus_contour.yaml";
-  std::string text = hybrid_test::readText(f.str());
-  for (const auto& [from, to] : edits) {
-    const std::size_t at = text.find(from);
-    REQUIRE(at != std::string::npos);
-    text.replace(at, from.size(), to);
-  }
-  return task::readHybridTask(yaml::Reader::fromString(text, f.str()));
+task::HybridTask stylusTask(const scene_test::Edits& edits = {}) {
+  return scene_test::editedTask("stylus_contour.yaml", edits);
 }
 
 /// The trace phase's window after its settling time.
@@ -55,8 +47,7 @@ TEST_CASE("stylus: a smaller tip pressed more lightly traces it too") {
 }
 
 TEST_CASE("a point contact needs a sphere payload, and a sphere makes only point contacts") {
-  const auto refused = [](const std::vector<std::pair<std::string, std::string>>& edits,
-                          const char* message) {
+  const auto refused = [](const scene_test::Edits& edits, const char* message) {
     try {
       stylusTask(edits);
       FAIL("accepted");

@@ -4,22 +4,14 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "hybrid/hybrid_fixture.hpp"
+#include "scenes/scene_fixture.hpp"
 
 using namespace taskframe;
 
 namespace {
 
-task::HybridTask tiltedTask(const std::vector<std::pair<std::string, std::string>>& edits = {}) {
-  std::ostringstream f;
-  f << TASKFRAME_SOURCE_DIR << "/tasks/tilted_slide.yaml";
-  std::string text = hybrid_test::readText(f.str());
-  for (const auto& [from, to] : edits) {
-    const std::size_t at = text.find(from);
-    REQUIRE(at != std::string::npos);
-    text.replace(at, from.size(), to);
-  }
-  task::HybridTask task = task::readHybridTask(yaml::Reader::fromString(text, f.str()));
+task::HybridTask tiltedTask(const scene_test::Edits& edits = {}) {
+  task::HybridTask task = scene_test::editedTask("tilted_slide.yaml", edits);
   task.phases[0].until.threshold = 0.2;  // a short tare
   return task;
 }
