@@ -312,6 +312,16 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
     monitor_options.watchdog.step_time = options.watchdog_step_time;
   if (options.watchdog_joint_speed >= 0)
     monitor_options.watchdog.joint_speed = options.watchdog_joint_speed;
+  // The robot file's joint limits (URDF, YAML q_min/q_max/qd_max) for the watchdog.
+  const int dof = task.robot.dof();
+  monitor_options.watchdog.q_min.resize(dof);
+  monitor_options.watchdog.q_max.resize(dof);
+  monitor_options.watchdog.qd_max.resize(dof);
+  for (int j = 0; j < dof; ++j) {
+    monitor_options.watchdog.q_min[j] = task.robot.bodies[j].q_min;
+    monitor_options.watchdog.q_max[j] = task.robot.bodies[j].q_max;
+    monitor_options.watchdog.qd_max[j] = task.robot.bodies[j].qd_max;
+  }
   control::FaultMonitor monitor(monitor_options, dt);
   const HybridDisturbances disturbances = withTaskFaults(options.disturbances, task.faults);
 
@@ -452,7 +462,7 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
     }
     if (saturated) ++result.saturated_steps;
     const double t1 = cpuMicroseconds();
-    monitor.afterStep(t, command, cs, seen.qd, (t1 - t0) * 1e-6);
+    monitor.afterStep(t, command, cs, seen.q, seen.qd, (t1 - t0) * 1e-6);
     if (monitor.holdRequested()) phases.requestHold();
     plant_faults.apply(t, scene);
     // The plant's unmodelled viscous joint friction (scene.joint_friction): after the motor's

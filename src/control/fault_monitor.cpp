@@ -21,6 +21,8 @@ const char* detectedFaultName(DetectedFault f) {
       return "watchdog-step-time";
     case DetectedFault::kJointSpeed:
       return "watchdog-joint-speed";
+    case DetectedFault::kJointPosition:
+      return "watchdog-joint-position";
   }
   return "?";
 }
@@ -88,11 +90,16 @@ void ContactMonitor::check(const AxisCommand& command, const ControllerState& st
 
 // --- Watchdog -------------------------------------------------------------------------------
 
-void Watchdog::check(double step_time, const Eigen::VectorXd& qd) {
+void Watchdog::check(double step_time, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
   overruns_ = step_time > options_.step_time ? overruns_ + 1 : 0;
   for (Eigen::Index j = 0; j < qd.size(); ++j) {
-    // A non-finite q̇ is beyond any limit too.
-    if (!(std::abs(qd[j]) <= options_.joint_speed)) joint_speed_ = true;
+    const bool own = j < options_.qd_max.size() && options_.qd_max[j] > 0;
+    // A non-finite q̇ or q is beyond any limit too.
+    if (!(std::abs(qd[j]) <= (own ? options_.qd_max[j] : options_.joint_speed)))
+      joint_speed_ = true;
+    if (j < options_.q_min.size() && j < options_.q_max.size() && j < q.size() &&
+        !(q[j] >= options_.q_min[j] && q[j] <= options_.q_max[j]))
+      joint_position_ = true;
   }
 }
 
@@ -137,17 +144,20 @@ const Vector6d& FaultMonitor::sensor(double t, const Vector6d& reading) {
 }
 
 void FaultMonitor::afterStep(double t, const AxisCommand& command, const ControllerState& state,
-                             const Eigen::VectorXd& qd, double step_time) {
+                             const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                             double step_time) {
   contact_.check(command, state);
-  watchdog_.check(step_time, qd);
+  watchdog_.check(step_time, q, qd);
   note(DetectedFault::kPayloadSlip, contact_.slip(), t);
   note(DetectedFault::kObstacle, contact_.obstacle(), t);
   note(DetectedFault::kStepTime, watchdog_.stepTimeTripped(), t);
   note(DetectedFault::kJointSpeed, watchdog_.jointSpeedTripped(), t);
+  note(DetectedFault::kJointPosition, watchdog_.jointPositionTripped(), t);
   if (contact_.slip()) requestHold(DetectedFault::kPayloadSlip, t);
   if (contact_.obstacle()) requestHold(DetectedFault::kObstacle, t);
   if (watchdog_.stepTimeTripped()) requestHold(DetectedFault::kStepTime, t);
   if (watchdog_.jointSpeedTripped()) requestHold(DetectedFault::kJointSpeed, t);
+  if (watchdog_.jointPositionTripped()) requestHold(DetectedFault::kJointPosition, t);
 }
 
 double FaultMonitor::detectedAt(DetectedFault f, double since) const {

@@ -346,18 +346,62 @@ TEST_CASE("controller: a NaN reading or a NaN joint state never yields a non-fin
 TEST_CASE("watchdog: step time over budget 3 times running, or a joint beyond its speed") {
   control::WatchdogOptions o;
   control::Watchdog w(o);
+  const Eigen::VectorXd q = Eigen::VectorXd::Zero(6);
   const Eigen::VectorXd slow = Eigen::VectorXd::Constant(6, 0.1);
-  w.check(2 * o.step_time, slow);
-  w.check(2 * o.step_time, slow);
+  w.check(2 * o.step_time, q, slow);
+  w.check(2 * o.step_time, q, slow);
   CHECK_FALSE(w.stepTimeTripped());
-  w.check(0.5 * o.step_time, slow);  // one good step resets the count
-  for (int k = 0; k < 3; ++k) w.check(2 * o.step_time, slow);
+  w.check(0.5 * o.step_time, q, slow);  // one good step resets the count
+  for (int k = 0; k < 3; ++k) w.check(2 * o.step_time, q, slow);
   CHECK(w.stepTimeTripped());
   CHECK_FALSE(w.jointSpeedTripped());
   Eigen::VectorXd fast = slow;
   fast[4] = -3.2;  // beyond π rad/s
-  w.check(0, fast);
+  w.check(0, q, fast);
   CHECK(w.jointSpeedTripped());
+  CHECK_FALSE(w.jointPositionTripped());
+}
+
+TEST_CASE("watchdog: the robot file's limits: a joint's own speed limit and position range") {
+  control::WatchdogOptions o;
+  o.q_min = Eigen::VectorXd::Constant(2, -1.0);
+  o.q_max = Eigen::VectorXd::Constant(2, 1.0);
+  o.qd_max = Eigen::Vector2d(0.5, 0);  // joint 2 has none: the default π rad/s
+  control::Watchdog speed(o);
+  speed.check(0, Eigen::Vector2d(0, 0), Eigen::Vector2d(0.4, 3.0));
+  CHECK_FALSE(speed.jointSpeedTripped());
+  speed.check(0, Eigen::Vector2d(0, 0), Eigen::Vector2d(0.6, 0));
+  CHECK(speed.jointSpeedTripped());
+  control::Watchdog position(o);
+  position.check(0, Eigen::Vector2d(0.99, -0.99), Eigen::Vector2d::Zero());
+  CHECK_FALSE(position.jointPositionTripped());
+  position.check(0, Eigen::Vector2d(0.5, -1.01), Eigen::Vector2d::Zero());
+  CHECK(position.jointPositionTripped());
+}
+
+TEST_CASE("watchdog: a joint leaving its position range stops the run in the safe hold") {
+  // The slide turns the base joint as the payload moves along y: with the file's range of that
+  // joint narrowed to ±0.05 rad about its start, the watchdog must stop it.
+  task::HybridTask task = shortTaskWithFaults("[]");
+  const sim::HybridRunResult free_run = sim::runHybrid(task, shortOptions(shortSlideStart() + 1.0));
+  REQUIRE(free_run.q_start.size() == 6);
+  const double q0 = free_run.q_start[0];
+  const int c_q1 = free_run.log.find("q1");
+  double swing = 0;
+  for (std::size_t r = 0; r < free_run.log.rows(); ++r)
+    swing = std::max(swing, std::abs(free_run.log.at(r, c_q1) - q0));
+  REQUIRE(swing > 0.05);  // the unlimited run does go beyond the narrowed range
+  task.robot.bodies[0].q_min = q0 - 0.05;
+  task.robot.bodies[0].q_max = q0 + 0.05;
+  const sim::HybridRunResult run = sim::runHybrid(task, shortOptions(shortSlideStart() + 1.0));
+  CHECK(run.fault_stop.find("watchdog-joint-position") != std::string::npos);
+  REQUIRE(holdStart(run) > 0);
+  // Held: the base joint stopped within a few steps of the limit.
+  const int c = run.log.find("q1");
+  double beyond = 0;
+  for (std::size_t r = 0; r < run.log.rows(); ++r)
+    beyond = std::max(beyond, std::abs(run.log.at(r, c) - q0) - 0.05);
+  CHECK(beyond <= 0.01);
 }
 
 // --- the loop, on short runs ------------------------------------------------------------------

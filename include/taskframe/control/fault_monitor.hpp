@@ -31,8 +31,9 @@ enum class DetectedFault {
   kObstacle,          ///< a force where the contact model says there is none
   kStepTime,          ///< the controller's step took longer than its budget
   kJointSpeed,        ///< a joint faster than the limit
+  kJointPosition,     ///< a joint beyond its position limits
 };
-constexpr int kDetectedFaultCount = 7;
+constexpr int kDetectedFaultCount = 8;
 
 /// Name used in summaries and messages (`non-finite-reading`, …).
 const char* detectedFaultName(DetectedFault f);
@@ -106,24 +107,30 @@ struct WatchdogOptions {
   /// s of thread CPU time a control step may take (half the 1 ms control period of the tasks).
   double step_time = 0.5e-3;
   int overruns = 3;  ///< consecutive steps over the budget
-  /// |q̇_j| limit, rad/s (m/s for prismatic joints): the UR5e's joint speed limit (180°/s, UR5e
-  /// technical specifications), used for every robot until robot files carry their own limits.
+  /// |q̇_j| limit, rad/s (m/s for prismatic joints), for a joint whose robot file gives none:
+  /// the UR5e's joint speed limit (180°/s, UR5e technical specifications).
   double joint_speed = 3.14159265358979323846;
+  /// Per joint, from the robot file (URDF limits, YAML q_min/q_max/qd_max; empty: none): the
+  /// position range (rad or m) and the speed limit (0: joint_speed).
+  Eigen::VectorXd q_min, q_max, qd_max;
 };
 
 class Watchdog {
  public:
   explicit Watchdog(const WatchdogOptions& options = {}) : options_(options) {}
-  /// `step_time`: s of CPU time of the last control step; `qd`: the joint velocities it saw.
-  void check(double step_time, const Eigen::VectorXd& qd);
+  /// `step_time`: s of CPU time of the last control step; `q`, `qd`: the joint positions and
+  /// velocities it saw.
+  void check(double step_time, const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
   bool stepTimeTripped() const { return overruns_ >= options_.overruns; }
   bool jointSpeedTripped() const { return joint_speed_; }
+  bool jointPositionTripped() const { return joint_position_; }
   const WatchdogOptions& options() const { return options_; }
 
  private:
   WatchdogOptions options_;
   int overruns_ = 0;
   bool joint_speed_ = false;
+  bool joint_position_ = false;
 };
 
 struct FaultMonitorOptions {
@@ -145,7 +152,7 @@ class FaultMonitor {
   const Vector6d& sensor(double t, const Vector6d& reading);
   /// After it: its command and state, the q̇ it saw, its CPU time (s).
   void afterStep(double t, const AxisCommand& command, const ControllerState& state,
-                 const Eigen::VectorXd& qd, double step_time);
+                 const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double step_time);
   /// True once a detected fault calls for the safe hold (persistent bad reading, slip, obstacle,
   /// watchdog).
   bool holdRequested() const { return hold_ >= 0; }
