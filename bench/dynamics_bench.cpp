@@ -14,7 +14,7 @@
 #include <random>
 #include <vector>
 
-#include "bench_states.hpp"
+#include "dynamics_peers.hpp"
 #include "taskframe/dynamics/crba.hpp"
 #include "taskframe/dynamics/rnea.hpp"
 #include "taskframe/kinematics/jacobian.hpp"
@@ -60,70 +60,25 @@ const States& states() {
   return s;
 }
 
-void BM_taskframe_crba(benchmark::State& state) {
-  model::Workspace ws(robot());
-  std::size_t k = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(dynamics::crba(robot(), ws, states().q[k++ & 63]).data());
-    benchmark::ClobberMemory();
-  }
-}
+void BM_taskframe_crba(benchmark::State& state) { bench::taskframeCrba(state, robot(), states()); }
 void BM_kdl_JntToMass(benchmark::State& state) {
   KDL::Vector g;
   const KDL::Chain chain = kdlChain(g);
-  KDL::ChainDynParam solver(chain, g);
-  KDL::JntSpaceInertiaMatrix M(chain.getNrOfJoints());
-  std::size_t k = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(solver.JntToMass(states().q_kdl[k++ & 63], M));
-    benchmark::DoNotOptimize(M.data.data());
-    benchmark::ClobberMemory();
-  }
+  bench::kdlJntToMass(state, chain, g, states());
 }
-void BM_taskframe_rnea(benchmark::State& state) {
-  model::Workspace ws(robot());
-  std::size_t k = 0;
-  for (auto _ : state) {
-    const std::size_t i = k++ & 63;
-    benchmark::DoNotOptimize(
-        dynamics::rnea(robot(), ws, states().q[i], states().qd[i], states().qdd[i]).data());
-    benchmark::ClobberMemory();
-  }
-}
+void BM_taskframe_rnea(benchmark::State& state) { bench::taskframeRnea(state, robot(), states()); }
 void BM_kdl_CartToJnt(benchmark::State& state) {
   KDL::Vector g;
   const KDL::Chain chain = kdlChain(g);
-  KDL::ChainIdSolver_RNE solver(chain, g);
-  KDL::JntArray tau(chain.getNrOfJoints());
-  const KDL::Wrenches wrenches(chain.getNrOfSegments(), KDL::Wrench::Zero());
-  std::size_t k = 0;
-  for (auto _ : state) {
-    const std::size_t i = k++ & 63;
-    benchmark::DoNotOptimize(solver.CartToJnt(states().q_kdl[i], states().qd_kdl[i],
-                                              states().qdd_kdl[i], wrenches, tau));
-    benchmark::DoNotOptimize(tau.data.data());
-    benchmark::ClobberMemory();
-  }
+  bench::kdlCartToJnt(state, chain, g, states());
 }
 void BM_taskframe_toolJacobian(benchmark::State& state) {
-  model::Workspace ws(robot());
-  std::size_t k = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(kinematics::toolJacobian(robot(), ws, states().q[k++ & 63]).data());
-    benchmark::ClobberMemory();
-  }
+  bench::taskframeToolJacobian(state, robot(), states());
 }
 void BM_kdl_JntToJac(benchmark::State& state) {
   KDL::Vector g;
   const KDL::Chain chain = kdlChain(g);
-  KDL::ChainJntToJacSolver solver(chain);
-  KDL::Jacobian J(chain.getNrOfJoints());
-  std::size_t k = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(solver.JntToJac(states().q_kdl[k++ & 63], J));
-    benchmark::DoNotOptimize(J.data.data());
-    benchmark::ClobberMemory();
-  }
+  bench::kdlJntToJac(state, chain, states());
 }
 
 }  // namespace

@@ -23,7 +23,7 @@
 #include <random>
 #include <vector>
 
-#include "bench_states.hpp"
+#include "dynamics_peers.hpp"
 #include "taskframe/dynamics/crba.hpp"
 #include "taskframe/dynamics/rnea.hpp"
 #include "taskframe/kinematics/jacobian.hpp"
@@ -41,6 +41,9 @@ const model::RobotModel& robot() {
   static const model::RobotModel r = model::readUrdf(kPanda, {kBase, kTool});
   return r;
 }
+
+/// The URDF's gravity (−9.81 along the root's z), as KDL takes it.
+const KDL::Vector kGravity(0, 0, -9.81);
 
 KDL::Chain kdlChain() {
   KDL::Tree tree;
@@ -70,24 +73,9 @@ const States& states() {
 }
 
 // --- inertia matrix
-void BM_taskframe_crba(benchmark::State& state) {
-  model::Workspace ws(robot());
-  std::size_t k = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(dynamics::crba(robot(), ws, states().q[k++ & 63]).data());
-    benchmark::ClobberMemory();
-  }
-}
+void BM_taskframe_crba(benchmark::State& state) { bench::taskframeCrba(state, robot(), states()); }
 void BM_kdl_JntToMass(benchmark::State& state) {
-  const KDL::Chain chain = kdlChain();
-  KDL::ChainDynParam solver(chain, KDL::Vector(0, 0, -9.81));
-  KDL::JntSpaceInertiaMatrix M(chain.getNrOfJoints());
-  std::size_t k = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(solver.JntToMass(states().q_kdl[k++ & 63], M));
-    benchmark::DoNotOptimize(M.data.data());
-    benchmark::ClobberMemory();
-  }
+  bench::kdlJntToMass(state, kdlChain(), kGravity, states());
 }
 void BM_dart_getMassMatrix(benchmark::State& state) {
   const dart::dynamics::SkeletonPtr skeleton = dartSkeleton();
@@ -100,29 +88,9 @@ void BM_dart_getMassMatrix(benchmark::State& state) {
 }
 
 // --- inverse dynamics
-void BM_taskframe_rnea(benchmark::State& state) {
-  model::Workspace ws(robot());
-  std::size_t k = 0;
-  for (auto _ : state) {
-    const std::size_t i = k++ & 63;
-    benchmark::DoNotOptimize(
-        dynamics::rnea(robot(), ws, states().q[i], states().qd[i], states().qdd[i]).data());
-    benchmark::ClobberMemory();
-  }
-}
+void BM_taskframe_rnea(benchmark::State& state) { bench::taskframeRnea(state, robot(), states()); }
 void BM_kdl_CartToJnt(benchmark::State& state) {
-  const KDL::Chain chain = kdlChain();
-  KDL::ChainIdSolver_RNE solver(chain, KDL::Vector(0, 0, -9.81));
-  KDL::JntArray tau(chain.getNrOfJoints());
-  const KDL::Wrenches wrenches(chain.getNrOfSegments(), KDL::Wrench::Zero());
-  std::size_t k = 0;
-  for (auto _ : state) {
-    const std::size_t i = k++ & 63;
-    benchmark::DoNotOptimize(solver.CartToJnt(states().q_kdl[i], states().qd_kdl[i],
-                                              states().qdd_kdl[i], wrenches, tau));
-    benchmark::DoNotOptimize(tau.data.data());
-    benchmark::ClobberMemory();
-  }
+  bench::kdlCartToJnt(state, kdlChain(), kGravity, states());
 }
 void BM_dart_computeInverseDynamics(benchmark::State& state) {
   const dart::dynamics::SkeletonPtr skeleton = dartSkeleton();
@@ -140,24 +108,9 @@ void BM_dart_computeInverseDynamics(benchmark::State& state) {
 
 // --- tool Jacobian
 void BM_taskframe_toolJacobian(benchmark::State& state) {
-  model::Workspace ws(robot());
-  std::size_t k = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(kinematics::toolJacobian(robot(), ws, states().q[k++ & 63]).data());
-    benchmark::ClobberMemory();
-  }
+  bench::taskframeToolJacobian(state, robot(), states());
 }
-void BM_kdl_JntToJac(benchmark::State& state) {
-  const KDL::Chain chain = kdlChain();
-  KDL::ChainJntToJacSolver solver(chain);
-  KDL::Jacobian J(chain.getNrOfJoints());
-  std::size_t k = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(solver.JntToJac(states().q_kdl[k++ & 63], J));
-    benchmark::DoNotOptimize(J.data.data());
-    benchmark::ClobberMemory();
-  }
-}
+void BM_kdl_JntToJac(benchmark::State& state) { bench::kdlJntToJac(state, kdlChain(), states()); }
 void BM_dart_getWorldJacobian(benchmark::State& state) {
   const dart::dynamics::SkeletonPtr skeleton = dartSkeleton();
   const dart::dynamics::BodyNode* tool = skeleton->getBodyNode(kTool);
