@@ -210,8 +210,8 @@ int checkHybrid(const yaml::Reader& reader) {
     std::cout << "\nexpect:\n";
     for (const task::Expectation& e : t.expect) {
       std::cout << "  " << pad(e.quantity, 12);
-      if (e.rms) std::cout << "rms ≤ " << formatNumber(*e.rms) << "  ";
-      if (e.max) std::cout << "max ≤ " << formatNumber(*e.max) << "  ";
+      if (e.rms) std::cout << "rms ≤ " << task::describe(*e.rms) << "  ";
+      if (e.max) std::cout << "max ≤ " << task::describe(*e.max) << "  ";
       std::cout << "in " << (e.phase.empty() ? std::string("the whole run") : "phase " + e.phase);
       if (e.settle > 0) std::cout << " after " << formatNumber(e.settle) << " s";
       std::cout << "\n";

@@ -239,8 +239,11 @@ Json hybridSummary(const task::HybridTask& task, const sim::HybridRunResult& run
     Json j = Json::object();
     j["quantity"] = e.expectation.quantity;
     j["phase"] = e.expectation.phase;
-    if (e.expectation.rms) j["rms_bound"] = *e.expectation.rms;
-    if (e.expectation.max) j["max_bound"] = *e.expectation.max;
+    if (e.rms_bound) j["rms_bound"] = *e.rms_bound;
+    if (e.max_bound) j["max_bound"] = *e.max_bound;
+    if ((e.expectation.rms && e.expectation.rms->relative > 0) ||
+        (e.expectation.max && e.expectation.max->relative > 0))
+      j["reference_scale"] = e.reference_scale;
     j["rms"] = e.rms;
     j["max"] = e.max;
     j["ok"] = e.ok;
@@ -321,12 +324,37 @@ void printHybridTable(const task::HybridTask& task, const sim::HybridRunResult& 
     for (const auto& e : ev.expectations) {
       std::printf("  %-14s %-10s rms %-10.4g", e.expectation.quantity.c_str(),
                   e.expectation.phase.c_str(), e.rms);
-      if (e.expectation.rms) std::printf("(<= %-8.4g) ", *e.expectation.rms);
+      if (e.rms_bound) std::printf("(<= %-8.4g) ", *e.rms_bound);
       std::printf("max %-10.4g", e.max);
-      if (e.expectation.max) std::printf("(<= %-8.4g) ", *e.expectation.max);
+      if (e.max_bound) std::printf("(<= %-8.4g) ", *e.max_bound);
       std::printf(" %s\n", e.ok ? "ok" : "FAILED");
     }
   }
+}
+
+/// "an expectation failed: f_z rms 0.081 > 0.05, tilt max 0.0021 > 0.0017" (the units the
+/// table prints), for stderr and a campaign's `reason` column.
+std::string failedExpectations(const sim::HybridEvaluation& ev) {
+  std::ostringstream o;
+  o << "an expectation failed:";
+  const char* sep = " ";
+  const auto over = [&](const std::string& q, const char* what, double value, double bound) {
+    char text[160];
+    std::snprintf(text, sizeof text, "%s%s %s %.4g > %.4g", sep, q.c_str(), what, value, bound);
+    o << text;
+    sep = ", ";
+  };
+  for (const auto& e : ev.expectations) {
+    const std::string& q = e.expectation.quantity;
+    if (e.ok) continue;
+    if (e.samples == 0) {
+      o << sep << q << ": no sample in its window";
+      sep = ", ";
+    }
+    if (e.rms_bound && e.rms > *e.rms_bound) over(q, "rms", e.rms, *e.rms_bound);
+    if (e.max_bound && e.max > *e.max_bound) over(q, "max", e.max, *e.max_bound);
+  }
+  return o.str();
 }
 
 }  // namespace
@@ -369,7 +397,7 @@ int runHybridTask(const yaml::Reader& reader, const RunOptions& options) {
               << (!run.fault_stop.empty()      ? "the task could not finish: " + run.fault_stop
                   : run.contact_lost           ? std::string("the contact was lost")
                   : coupling && !coupling->met ? "the coupling matrix is off its bound"
-                                               : "an expectation failed")
+                                               : failedExpectations(ev))
               << "\n";
     return kExitExpectationFailed;
   }

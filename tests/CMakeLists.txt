@@ -76,6 +76,15 @@ endif()
 # The one-node Slurm cluster the campaign tests run on (tests/campaign/slurm_cluster.sh): start it,
 # run a job array and a job depending on it, stop, restart. A script: it needs no build. Skipped
 # (reported as such) when Slurm or munge is not installed; one Slurm test at a time.
+# Issue 13's envelope campaign, 20 of its 500 samples (a minute on two cores). Not under the
+# sanitizers: the same runs are exercised there by the hybrid tests, 10x slower.
+if(NOT TASKFRAME_SANITIZE)
+  add_test(NAME "campaign: the envelope's CI subset"
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign/envelope_subset_test.sh
+            $<TARGET_FILE:taskframe> ${PROJECT_SOURCE_DIR})
+  set_tests_properties("campaign: the envelope's CI subset" PROPERTIES TIMEOUT 600)
+endif()
+
 add_test(NAME "campaign: slurm cluster"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign/slurm_smoke_test.sh)
 set_tests_properties("campaign: slurm cluster" PROPERTIES

@@ -185,11 +185,15 @@ HybridEvaluation evaluateHybrid(const task::HybridTask& task, const HybridRunRes
       }
       if (!std::isfinite(v)) continue;
       a.add(v - rv, v, rv);
+      res.reference_scale = std::max(res.reference_scale, std::abs(rv));
     }
     res.samples = a.n;
     res.rms = a.rms();
     res.max = a.max;
-    res.ok = a.n > 0 && (!e.rms || res.rms <= *e.rms) && (!e.max || res.max <= *e.max);
+    if (e.rms) res.rms_bound = e.rms->resolve(res.reference_scale);
+    if (e.max) res.max_bound = e.max->resolve(res.reference_scale);
+    res.ok = a.n > 0 && (!res.rms_bound || res.rms <= *res.rms_bound) &&
+             (!res.max_bound || res.max <= *res.max_bound);
     ev.expectations_ok = ev.expectations_ok && res.ok;
     ev.expectations.push_back(res);
   }

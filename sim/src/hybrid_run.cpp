@@ -17,6 +17,7 @@
 #include "taskframe/sim/arm_collision.hpp"
 #include "taskframe/sim/cylinder_scene.hpp"
 #include "taskframe/sim/fault_injector.hpp"
+#include "taskframe/sim/joint_friction.hpp"
 #include "taskframe/sim/moving_average.hpp"
 #include "taskframe/sim/replay_recorder.hpp"
 #include "taskframe/sim/robot_body.hpp"
@@ -394,6 +395,7 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   CylinderScene scene(world, robot, scene_options);
   addLinkColliders(robot, arm_world);
   WristSensor sensor(settings.sensor, dt);
+  JointFriction joint_friction(arm_world, settings.scene.joint_friction);
 
   // The controller (no Bullet inside).
   const task::Path* path = task.path ? &*task.path : nullptr;
@@ -587,9 +589,8 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
     if (monitor.holdRequested()) phases.requestHold();
     plant_faults.apply(t, scene);
     // The plant's unmodelled viscous joint friction (scene.joint_friction): after the motor's
-    // saturation, it is the joint's, not the motor's.
-    const Eigen::VectorXd& friction = settings.scene.joint_friction;
-    if (friction.size() == n) tau -= friction.cwiseProduct(qd);
+    // saturation, it is the joint's, not the motor's; integrated implicitly (joint_friction.hpp).
+    if (joint_friction.active()) tau += joint_friction.torque(q, qd, dt);
     robot.applyTorques(tau);
     // Disturbances.
     if (d.plane_drop_time >= 0 && result.plane_dropped_at < 0 &&

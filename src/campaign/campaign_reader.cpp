@@ -34,7 +34,8 @@ Distribution readLaw(const yaml::Reader& r, const YAML::Node& node) {
   } else if (name == "log-uniform") {
     law.kind = Kind::kLogUniform;
     readInterval(r, body, "log-uniform", law);
-    if (!(law.lo > 0)) r.fail(body, "log-uniform needs 0 < low < high");
+    if (!(law.lo > 0 || law.hi < 0))
+      r.fail(body, "log-uniform needs both ends of one sign: 0 < low < high or low < high < 0");
   } else if (name == "normal") {
     law.kind = Kind::kNormal;
     r.expectKeys(body, "normal", {"mean", "sd", "min", "max"});

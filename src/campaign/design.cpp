@@ -59,8 +59,13 @@ Value Distribution::quantile(double u) const {
   switch (kind) {
     case Kind::kUniform:
       return numberValue(lo + u * (hi - lo));
-    case Kind::kLogUniform:
-      return numberValue(std::exp(std::log(lo) + u * (std::log(hi) - std::log(lo))));
+    case Kind::kLogUniform: {
+      // log |x| uniform between log |lo| and log |hi|; both ends have one sign (a negative
+      // interval is a force pushing from 1 to 100 N: lo = −100 at u = 0, hi = −1 at u = 1).
+      const double sign = lo > 0 ? 1.0 : -1.0;
+      const double a = std::log(sign * lo), b = std::log(sign * hi);
+      return numberValue(sign * std::exp(a + u * (b - a)));
+    }
     case Kind::kNormal:
       return numberValue(truncatedNormalQuantile(*this, u));
     case Kind::kValues:

@@ -37,10 +37,13 @@ Eigen::Vector3d taskOriginInPayload(const task::TaskFrameSpec& frame,
 GrippedPayload modelPayload(const task::SceneSettings::Payload& spec,
                             const task::ControllerSettings::ModelPayload& model) {
   GrippedPayload payload = grippedPayload(spec);
-  const double mass = model.mass.value_or(spec.mass);
+  const model::PayloadInertial plant = payload.inertial;
+  const double mass = model.mass.value_or(spec.mass * model.mass_scale.value_or(1.0));
   payload.inertial = payloadInertial(spec, mass);
   if (model.com) payload.inertial.com = *model.com;
+  if (model.com_offset) payload.inertial.com = plant.com + *model.com_offset;
   if (model.inertia) payload.inertial.inertia = model.inertia->asDiagonal();
+  if (model.inertia_scale) payload.inertial.inertia = *model.inertia_scale * plant.inertia;
   return payload;
 }
 

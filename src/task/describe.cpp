@@ -11,6 +11,13 @@ std::string formatNumber(double value) {
   return os.str();
 }
 
+std::string describe(const ErrorBound& bound) {
+  if (bound.relative == 0) return formatNumber(bound.at_least);
+  std::string text = formatNumber(bound.relative * 100) + " % of |reference|";
+  if (bound.at_least > 0) text += ", at least " + formatNumber(bound.at_least);
+  return text;
+}
+
 namespace {
 std::string describe(const TimeFunction& f) {
   using T = TimeFunction::Type;

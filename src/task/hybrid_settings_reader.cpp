@@ -88,8 +88,14 @@ SceneSettings readScene(const yaml::Reader& r, const YAML::Node& node) {
     if (auto v = r.optional(*payload, "height"))
       s.payload.height = r.positive(*v, "payload height");
     if (auto v = r.optional(*payload, "mass")) s.payload.mass = r.positive(*v, "payload mass");
-    if (auto v = r.optional(*payload, "grasp"))
-      s.payload.T_tool_payload = r.pose(*v, "payload grasp");
+    if (auto v = r.optional(*payload, "grasp")) {
+      if (v->IsScalar()) {
+        r.choice(*v, "payload grasp", {"top-face"});
+        s.payload.T_tool_payload = s.payload.topFaceGrasp();
+      } else {
+        s.payload.T_tool_payload = r.pose(*v, "payload grasp");
+      }
+    }
   }
   if (auto ring = r.optional(node, "base_ring")) {
     r.expectKeys(*ring, "scene.base_ring", {"spheres", "sphere_radius"});
@@ -144,9 +150,26 @@ void readModel(const yaml::Reader& r, const YAML::Node& node, ControllerSettings
     }
   }
   if (auto p = r.optional(node, "payload")) {
-    r.expectKeys(*p, "controller.model.payload", {"mass", "com", "inertia"});
+    r.expectKeys(*p, "controller.model.payload",
+                 {"mass", "com", "inertia", "mass_scale", "inertia_scale", "com_offset"});
+    // Each property is given as a value or relative to the plant's, not both.
+    const auto one_of = [&](const char* absolute, const char* relative) {
+      if (r.optional(*p, absolute) && r.optional(*p, relative)) {
+        r.fail(*r.optional(*p, relative), std::string("controller.model.payload gives both ") +
+                                              absolute + " and " + relative + ": one fixes it");
+      }
+    };
+    one_of("mass", "mass_scale");
+    one_of("inertia", "inertia_scale");
+    one_of("com", "com_offset");
     if (auto v = r.optional(*p, "mass"))
       c.model_payload.mass = r.positive(*v, "model payload mass");
+    if (auto v = r.optional(*p, "mass_scale"))
+      c.model_payload.mass_scale = r.positive(*v, "model payload mass_scale");
+    if (auto v = r.optional(*p, "inertia_scale"))
+      c.model_payload.inertia_scale = r.positive(*v, "model payload inertia_scale");
+    if (auto v = r.optional(*p, "com_offset"))
+      c.model_payload.com_offset = r.vector(*v, "model payload com_offset", 3);
     if (auto v = r.optional(*p, "com")) c.model_payload.com = r.vector(*v, "model payload com", 3);
     if (auto v = r.optional(*p, "inertia")) {
       r.expectKeys(*v, "controller.model.payload.inertia", {"ixx", "iyy", "izz"});

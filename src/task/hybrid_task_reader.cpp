@@ -702,6 +702,28 @@ std::vector<Phase> readPhases(const Reader& r, const YAML::Node& node, const Hyb
 
 // --- expectations
 // -----------------------------------------------------------------------------------
+/// `rms:` or `max:` of an expectation: a number (> 0), or `{relative, at_least}` — a fraction of
+/// the largest |reference| (> 0), never under `at_least` (≥ 0, default 0). Only the axis
+/// quantities have a reference.
+ErrorBound readBound(const Reader& r, const YAML::Node& node, const std::string& q,
+                     const char* which, bool has_reference) {
+  const std::string what = "expect " + q + " " + which;
+  ErrorBound b;
+  if (!node.IsMap()) {
+    b.at_least = r.positive(node, what);
+    return b;
+  }
+  r.expectKeys(node, what, {"relative", "at_least"});
+  const YAML::Node rel = r.require(node, "relative", what);
+  if (!has_reference) {
+    r.fail(rel, what + ": " + q +
+                    " has no reference, so a bound relative to it means nothing (give a number)");
+  }
+  b.relative = r.positive(rel, what + " relative");
+  if (auto v = r.optional(node, "at_least")) b.at_least = r.nonNegative(*v, what + " at_least");
+  return b;
+}
+
 std::vector<Expectation> readExpect(const Reader& r, const YAML::Node& node,
                                     const std::vector<Phase>& phases) {
   if (!node.IsMap()) r.fail(node, "expect must be a map of quantity: {rms, max, phase, settle}");
@@ -724,8 +746,9 @@ std::vector<Expectation> readExpect(const Reader& r, const YAML::Node& node,
     r.expectKeys(body, "expect " + q, {"rms", "max", "phase", "settle"});
     Expectation e;
     e.quantity = q;
-    if (auto v = r.optional(body, "rms")) e.rms = r.positive(*v, "expect " + q + " rms");
-    if (auto v = r.optional(body, "max")) e.max = r.positive(*v, "expect " + q + " max");
+    const bool has_reference = parseAxisQuantity(q).has_value();
+    if (auto v = r.optional(body, "rms")) e.rms = readBound(r, *v, q, "rms", has_reference);
+    if (auto v = r.optional(body, "max")) e.max = readBound(r, *v, q, "max", has_reference);
     if (!e.rms && !e.max) r.fail(body, "expectation on " + q + " needs rms or max");
     if (auto v = r.optional(body, "settle"))
       e.settle = r.nonNegative(*v, "expect " + q + " settle");

@@ -55,7 +55,8 @@ TEST_CASE("A Latin hypercube puts exactly one sample in each stratum of every pa
   const Campaign c = readText(
       "kind: campaign\nname: l\nbase: t.yaml\ndesign: latin-hypercube\nsamples: 64\nseed: 7\n"
       "vary:\n  u: {uniform: [-100, -1]}\n  m: {log-uniform: [0.05, 5.0]}\n"
-      "  s: {normal: {mean: 0.05, sd: 0.02, min: 0}}\n  k: {values: [a, b, c, d]}\n");
+      "  s: {normal: {mean: 0.05, sd: 0.02, min: 0}}\n  k: {values: [a, b, c, d]}\n"
+      "  g: {log-uniform: [-100, -1]}\n");
   const auto samples = campaign::designSamples(c);
   REQUIRE(samples.size() == static_cast<std::size_t>(n));
   // Each parameter's distribution function F, written from its definition.
@@ -67,12 +68,14 @@ TEST_CASE("A Latin hypercube puts exactly one sample in each stratum of every pa
         return (x + 100) / 99;
       case 1:
         return std::log(x / 0.05) / std::log(5.0 / 0.05);
+      case 4:  // log |x| uniform from |−100| down to |−1|: F(−100) = 0, F(−1) = 1
+        return 1 - std::log(-x) / std::log(100.0);
       default:
         return (boost::math::cdf(normal, x) - c0) / (1 - c0);  // truncated at 0
     }
   };
-  std::vector<std::vector<int>> order(3);
-  for (int d = 0; d < 3; ++d) {
+  std::vector<std::vector<int>> order(5);
+  for (int d : {0, 1, 2, 4}) {
     std::set<int> strata;
     for (const auto& s : samples) {
       strata.insert(static_cast<int>(std::floor(F(d, number(s[d])) * n)));
@@ -156,7 +159,11 @@ TEST_CASE("The campaign reader refuses what it cannot run, at the line and colum
   CHECK(error(head + "design: random\nsamples: 3\nseed: 1\nvary:\n  a: {uniform: [1, 0]}\n") ==
         "campaign.yaml:8:16: error: uniform needs [low, high] with low < high");
   CHECK(error(head + "design: random\nsamples: 3\nseed: 1\nvary:\n  a: {log-uniform: [0, 1]}\n") ==
-        "campaign.yaml:8:20: error: log-uniform needs 0 < low < high");
+        "campaign.yaml:8:20: error: log-uniform needs both ends of one sign: 0 < low < high or "
+        "low < high < 0");
+  CHECK(error(head + "design: random\nsamples: 3\nseed: 1\nvary:\n  a: {log-uniform: [-1, 2]}\n") ==
+        "campaign.yaml:8:20: error: log-uniform needs both ends of one sign: 0 < low < high or "
+        "low < high < 0");
   CHECK(error(head + "design: random\nsamples: 3\nseed: 1\nvary:\n  a: {poisson: 3}\n") ==
         "campaign.yaml:8:7: error: unknown key 'poisson' in a varied parameter (allowed: uniform, "
         "log-uniform, normal, values, range)");

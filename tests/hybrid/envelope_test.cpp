@@ -166,3 +166,13 @@ TEST_CASE("a heavy payload pressed lightly: no tare bias from the plant's first 
   INFO("mean f_z error " << sum / count << " N");
   CHECK(std::abs(sum / count) <= 0.05 * bias_without_fix);
 }
+
+TEST_CASE("unmodelled joint friction stiffer than the wrist's step keeps the plant stable") {
+  // 0.4 N·m·s/rad on every joint with a 0.07 kg payload: on the last joint b dt / I ≈ 3
+  // (I ≈ 1.3e-4 kg·m²). Applied as an explicit torque −b q̇ the wrist's velocity doubled every
+  // step and the watchdog stopped the run 17 ms in (a sample of the envelope campaign); the plant
+  // now integrates it backward (sim/joint_friction.hpp, tests/sim/joint_friction_test.cpp).
+  requireEnvelope({{"mass: 0.8", "mass: 0.07"},
+                   {"radius: 0.04", "radius: 0.03"},
+                   {"solver_iterations: 30", "solver_iterations: 30\n  joint_friction: 0.4"}});
+}

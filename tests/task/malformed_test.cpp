@@ -478,3 +478,65 @@ TEST_CASE("The plant/model split keys (issue 13) are read or refused at their po
   CHECK(t.settings.scene.joint_friction == Eigen::VectorXd::Constant(6, 0.3));
   CHECK(t.settings.sensor.delay_steps == 1);
 }
+
+TEST_CASE(
+    "A model payload relative to the plant's, a top-face grasp and relative expectation "
+    "bounds are read, or refused at their position") {
+  struct Case {
+    std::string line;   // appended as line 11
+    std::string token;  // where the error must point
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {"controller: {model: {payload: {mass: 0.4, mass_scale: 0.5}}}", "0.5}",
+       "controller.model.payload gives both mass and mass_scale: one fixes it"},
+      {"controller: {model: {payload: {com: [0, 0, 0], com_offset: [0, 0, 0.01]}}}", "[0, 0, 0.01]",
+       "gives both com and com_offset"},
+      {"controller: {model: {payload: {inertia_scale: -1}}}", "-1",
+       "model payload inertia_scale must be positive"},
+      {"scene: {payload: {grasp: bottom-face}}", "bottom-face", "top-face"},
+      {"expect: {path_error: {max: {relative: 0.1}}}", "0.1}",
+       "path_error has no reference, so a bound relative to it means nothing"},
+      {"expect: {f_z: {rms: {relative: 0}}}", "0}", "expect f_z rms relative must be positive"},
+      {"expect: {f_z: {rms: {at_least: 0.05}}}", "{at_least", "missing 'relative'"},
+      {"expect: {f_z: {rms: {relative: 0.02, of: f_z}}}", "of:", "unknown key 'of'"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.line);
+    const std::string error = errorOf(edited({{11, c.line}}));
+    INFO(error);
+    const std::string where = "11:" + std::to_string(c.line.find(c.token) + 1) + ": error: ";
+    CHECK(error.rfind(where, 0) == 0);
+    CHECK(error.find(c.message) != std::string::npos);
+  }
+  const task::HybridTask t = task::readHybridTask(yaml::Reader::fromString(
+      edited({{11,
+               "controller: {model: {payload: {mass_scale: 1.5, inertia_scale: 0.7, com_offset: "
+               "[0.01, 0, 0]}}}"},
+              {12, "scene: {payload: {height: 0.2, grasp: top-face}}"},
+              {13,
+               "expect: {f_z: {rms: {relative: 0.02, at_least: 0.05}, max: 0.3}, v_y: {rms: "
+               "{relative: 0.01}}}"}}),
+      kFile));
+  const task::ControllerSettings::ModelPayload& m = t.settings.controller.model_payload;
+  CHECK(m.mass_scale.value() == 1.5);
+  CHECK(m.inertia_scale.value() == 0.7);
+  CHECK(m.com_offset.value() == Eigen::Vector3d(0.01, 0, 0));
+  CHECK(!m.mass);
+  // The top face of a 0.2 m cylinder at the flange: the shipped tasks' explicit grasp
+  // {xyz: [0, 0, h/2], rpy: [π, 0, 0]}, read through the same reader.
+  const task::HybridTask explicit_grasp = task::readHybridTask(yaml::Reader::fromString(
+      edited({{12,
+               "scene: {payload: {height: 0.2, grasp: {xyz: [0, 0, 0.1], rpy: "
+               "[3.141592653589793, 0, 0]}}}"}}),
+      kFile));
+  CHECK(t.settings.scene.payload.T_tool_payload.isApprox(
+      explicit_grasp.settings.scene.payload.T_tool_payload, 1e-15));
+  REQUIRE(t.expect.size() == 2);
+  CHECK(t.expect[0].rms.value() == task::ErrorBound{0.05, 0.02});
+  CHECK(t.expect[0].max.value() == task::ErrorBound{0.3, 0});
+  CHECK(t.expect[1].rms.value() == task::ErrorBound{0, 0.01});
+  // max(at_least, relative · the largest |reference|).
+  CHECK(t.expect[0].rms->resolve(10) == Approx(0.2).epsilon(1e-15));
+  CHECK(t.expect[0].rms->resolve(1) == 0.05);
+}

@@ -30,7 +30,7 @@ struct Value {
 struct Distribution {
   enum class Kind {
     kUniform,     ///< [lo, hi]
-    kLogUniform,  ///< log x uniform on [log lo, log hi], 0 < lo < hi
+    kLogUniform,  ///< log |x| uniform between log |lo| and log |hi|; 0 < lo < hi or lo < hi < 0
     kNormal,      ///< N(mean, sd²) truncated to [lo, hi] (either may be infinite)
     kValues,      ///< one of `values`, equally likely
     kRange,       ///< `steps` evenly spaced numbers from lo to hi (both included)

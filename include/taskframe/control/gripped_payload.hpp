@@ -32,7 +32,9 @@ Eigen::Vector3d taskOriginInPayload(const task::TaskFrameSpec& frame,
 GrippedPayload grippedPayload(const task::SceneSettings::Payload& spec);
 
 /// The payload as the controller's model has it: the task's cylinder with the fields of
-/// `controller.model.payload` that are set (mass, COM, principal inertia) replacing the plant's.
+/// `controller.model.payload` that are set (mass, COM, principal inertia, or the plant's scaled
+/// or offset by them) replacing the plant's. Without an inertia field the inertia is the solid's
+/// of the model's mass.
 GrippedPayload modelPayload(const task::SceneSettings::Payload& spec,
                             const task::ControllerSettings::ModelPayload& model);
 

@@ -11,6 +11,8 @@ namespace taskframe::task {
 std::string describe(const Reference& reference);
 /// "time ≥ 0.5 s", "f_z < -8", "path end", "any(…, …)".
 std::string describe(const Condition& condition);
+/// "0.1", "2 % of |reference|, at least 0.05".
+std::string describe(const ErrorBound& bound);
 /// Shortest decimal form of a number (up to 12 significant digits).
 std::string formatNumber(double value);
 

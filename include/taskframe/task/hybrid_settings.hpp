@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <numbers>
 #include <optional>
 
 namespace taskframe::task {
@@ -60,6 +61,15 @@ struct SceneSettings {
     /// centre (0, 0, −height/2) of a cylinder, the pole (0, 0, −radius) of a sphere.
     Eigen::Vector3d basePoint() const {
       return Eigen::Vector3d(0, 0, shape == Shape::kSphere ? -radius : -0.5 * height);
+    }
+    /// `grasp: top-face`: the flange at the centre of the payload's top (a cylinder's top face,
+    /// a sphere's top point), the tool's z pointing into the payload, so the payload's z (and
+    /// its base) point away from the flange: T_tool_payload = (R_x(π), (0, 0, top)).
+    Eigen::Isometry3d topFaceGrasp() const {
+      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+      T.linear() = Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()).toRotationMatrix();
+      T.translation() = -basePoint();
+      return T;
     }
   };
   /// The payload's base as the plant sees it: a ring of small spheres at the rim, which gives a
@@ -201,11 +211,16 @@ struct ControllerSettings {
   double disturbance_filter_hz = 20.0;
   /// `controller.model.payload`: the payload as the controller's model has it, when it differs
   /// from the plant's `scene.payload` (robustness tests). Unset fields follow scene.payload.
+  /// Each property is given either as a value or relative to the plant's (a campaign draws the
+  /// relative form: the model error then stays a model error whatever the plant's payload).
   struct ModelPayload {
-    std::optional<double> mass;              ///< kg, > 0
-    std::optional<Eigen::Vector3d> com;      ///< m, payload frame (default: the centre)
+    std::optional<double> mass;                 ///< kg, > 0
+    std::optional<double> mass_scale;           ///< the plant's mass times this (> 0)
+    std::optional<Eigen::Vector3d> com;         ///< m, payload frame (default: the centre)
+    std::optional<Eigen::Vector3d> com_offset;  ///< m, payload frame, added to the plant's COM
     std::optional<Eigen::Vector3d> inertia;  ///< kg·m², principal moments about the COM, payload
                                              ///< axes (default: the solid cylinder of `mass`)
+    std::optional<double> inertia_scale;     ///< the plant's principal moments times this (> 0)
   };
   ModelPayload model_payload;
   /// `controller.model.link_mass_scale`: the controller's link masses as factors of the robot

@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <array>
 #include <filesystem>
 #include <optional>
@@ -127,14 +128,25 @@ struct Phase {
   double nominal_duration = 0;
 };
 
+/// A bound on an error, absolute or relative to the reference: max(`at_least`, `relative` · the
+/// largest |reference| among the judged samples). `rms: 0.1` is {at_least 0.1, relative 0};
+/// `rms: {relative: 0.02, at_least: 0.05}` is 2 % of |f_z,ref| but never under 0.05 N.
+struct ErrorBound {
+  double at_least = 0;  ///< the quantity's unit, ≥ 0
+  double relative = 0;  ///< fraction of the largest |reference|, ≥ 0 (0: an absolute bound)
+  /// The bound for a run whose judged samples have references of largest magnitude `scale`.
+  double resolve(double scale) const { return std::max(at_least, relative * scale); }
+  bool operator==(const ErrorBound&) const = default;
+};
+
 /// `expect:` — a bound on one logged quantity.
 struct Expectation {
-  std::string quantity;       ///< an axis quantity (v_x … m_z) or one of kExpectableQuantities
-  std::optional<double> rms;  ///< bound on the rms error (quantity − reference; or the value
-                              ///< itself when it has no reference), the quantity's unit
-  std::optional<double> max;  ///< bound on the max |error|
-  std::string phase;          ///< evaluated in this phase only; empty = the whole run
-  double settle = 0;          ///< s, ignored at the start of the phase (or run)
+  std::string quantity;  ///< an axis quantity (v_x … m_z) or one of kExpectableQuantities
+  std::optional<ErrorBound> rms;  ///< bound on the rms error (quantity − reference; or the value
+                                  ///< itself when it has no reference), the quantity's unit
+  std::optional<ErrorBound> max;  ///< bound on the max |error|
+  std::string phase;              ///< evaluated in this phase only; empty = the whole run
+  double settle = 0;              ///< s, ignored at the start of the phase (or run)
 };
 
 /// Quantities other than the twelve axis quantities that `expect:` may name (the hybrid
@@ -158,7 +170,7 @@ struct HybridTask {
   std::optional<Path> path;  ///< present when the file has `path:`
   /// Where `path:` is written, or the task's top when it has none (for refusals after reading).
   yaml::Mark path_mark;
-  SpeedProfile path_speed;   ///< the nominal speed along the path (path-speed references)
+  SpeedProfile path_speed;  ///< the nominal speed along the path (path-speed references)
   /// At least one. A file without `phases:` gets one phase "main" with the task's constraints,
   /// ending at {path: end} when there is a path, else at sim.duration.
   std::vector<Phase> phases;

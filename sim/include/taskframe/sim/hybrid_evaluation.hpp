@@ -28,6 +28,9 @@ struct AxisStat {
 struct ExpectationResult {
   task::Expectation expectation;
   double rms = 0, max = 0;
+  /// The bounds as judged: a relative bound resolved against `reference_scale`.
+  std::optional<double> rms_bound, max_bound;
+  double reference_scale = 0;  ///< largest |reference| among the judged samples (0: none)
   std::size_t samples = 0;
   bool ok = true;
 };
