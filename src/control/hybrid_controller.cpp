@@ -78,19 +78,21 @@ HybridController::HybridController(const model::RobotModel& robot,
 }
 
 void HybridController::kinematics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
-  J_ = kinematics::pointJacobian(model_, ws_, q, last_, p_link_o_);
+  // The joint poses once; J_o, J̇_o q̇, M and n all read them (the …AtPose functions).
+  kinematics::forwardKinematics(model_, ws_, q);
+  J_ = kinematics::pointJacobianAtPose(model_, ws_, last_, p_link_o_);
   const Eigen::Isometry3d& T_world_last = ws_.T_world_body[last_];
   state_.T_world_payload = motion_.T_world_payload = T_world_last * T_joint_payload_;
   state_.T_world_tool = motion_.T_world_tool = T_world_last * T_joint_tool_;
   const Eigen::Vector3d p_world_o = motion_.p_world_o = T_world_last * p_joint_o_;
   motion_.twist_world_o.noalias() = J_ * qd;
-  jdot_qdot_ = kinematics::pointJdotQdot(model_, ws_, q, qd, last_, p_link_o_);
-  M_ = dynamics::crba(model_, ws_, q);
+  jdot_qdot_ = kinematics::pointJdotQdotAtPose(model_, ws_, qd, last_, p_link_o_);
+  M_ = dynamics::crbaAtPose(model_, ws_);
   if (gains_.law == task::ControllerSettings::Law::kDecoupled ||
       gains_.law == task::ControllerSettings::Law::kImpedance) {
-    n_ = dynamics::nonlinearEffects(model_, ws_, q, qd);
+    n_ = dynamics::nonlinearEffectsAtPose(model_, ws_, qd);
   } else {
-    n_ = dynamics::gravity(model_, ws_, q);
+    n_ = dynamics::gravityAtPose(model_, ws_);
   }
   if (path_) {
     const Eigen::Vector2d p_plane = (T_plane_world_ * p_world_o).head<2>();

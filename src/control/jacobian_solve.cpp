@@ -6,6 +6,71 @@
 #include <cmath>
 
 namespace taskframe::control {
+namespace {
+
+// Y := Y A⁻¹ for A = L Lᵀ (n×n, its Cholesky factor L in the lower triangle of `factor`) and Y
+// (m×n): m right-hand sides, one per row, so that every step below is an operation on m-vectors
+// (a column of Y holds one unknown of every right-hand side; Eigen vectorizes it). The transpose
+// of A⁻¹ Yᵀ by forward substitution L Z = Yᵀ, then back substitution Lᵀ X = Z, to the bit as
+// Eigen::LLT::solve(Yᵀ) gives it, at a fraction of its cost for n ≤ 7: Eigen's blocked solver
+// (Core/products/TriangularSolverMatrix.h) packs both operands for its matrix-product kernel, which
+// costs more than the n²m multiply-adds themselves. The order of operations is that solver's, so
+// that the controller's results do not change: unknowns in panels of kPanelRows (its panel width
+// for doubles, max(mr, nr) = 4, without FMA); inside a panel each solved unknown is multiplied by
+// the pivot's reciprocal and subtracted from the panel's later ones (backward: a dot product with
+// them); the unknowns past the panel get the panel's contribution summed first, then subtracted.
+// Allocation-free.
+constexpr int kPanelRows = 4;
+
+/// An m-vector of the right-hand sides (one column of Y).
+template <typename Rhs>
+using RhsColumn = Eigen::Matrix<double, Rhs::RowsAtCompileTime, 1, 0, Rhs::MaxRowsAtCompileTime, 1>;
+
+/// Y := Y L⁻ᵀ (forward substitution for the rows of Y).
+template <typename Factor, typename Rhs>
+void rightSolveLowerTransposed(const Factor& factor, Rhs& Y) {
+  const int n = static_cast<int>(factor.rows());
+  for (int p0 = 0; p0 < n; p0 += kPanelRows) {
+    const int p1 = std::min(p0 + kPanelRows, n);  // this panel: unknowns p0 .. p1 − 1
+    for (int i = p0; i < p1; ++i) {
+      Y.col(i) *= 1.0 / factor(i, i);
+      for (int r = i + 1; r < p1; ++r) Y.col(r) -= factor(r, i) * Y.col(i);
+    }
+    for (int r = p1; r < n; ++r) {
+      RhsColumn<Rhs> sum = RhsColumn<Rhs>::Zero(Y.rows());
+      for (int k = p0; k < p1; ++k) sum += factor(r, k) * Y.col(k);
+      Y.col(r) -= sum;
+    }
+  }
+}
+
+/// Y := Y L⁻¹ (back substitution for the rows of Y, panels from the last unknown down).
+template <typename Factor, typename Rhs>
+void rightSolveLower(const Factor& factor, Rhs& Y) {
+  const int n = static_cast<int>(factor.rows());
+  for (int p1 = n; p1 > 0; p1 -= kPanelRows) {
+    const int p0 = std::max(p1 - kPanelRows, 0);  // this panel: unknowns p0 .. p1 − 1
+    for (int i = p1 - 1; i >= p0; --i) {
+      RhsColumn<Rhs> sum = RhsColumn<Rhs>::Zero(Y.rows());
+      for (int c = i + 1; c < p1; ++c) sum += factor(c, i) * Y.col(c);  // (Lᵀ)(i, c) = L(c, i)
+      Y.col(i) = (Y.col(i) - sum) * (1.0 / factor(i, i));
+    }
+    for (int r = 0; r < p0; ++r) {
+      RhsColumn<Rhs> sum = RhsColumn<Rhs>::Zero(Y.rows());
+      for (int k = p0; k < p1; ++k) sum += factor(k, r) * Y.col(k);
+      Y.col(r) -= sum;
+    }
+  }
+}
+
+/// Y := Y A⁻¹ for A = L Lᵀ factorized by `llt`.
+template <typename Llt, typename Rhs>
+void choleskyRightSolveInPlace(const Llt& llt, Rhs& Y) {
+  rightSolveLowerTransposed(llt.matrixLLT(), Y);
+  rightSolveLower(llt.matrixLLT(), Y);
+}
+
+}  // namespace
 
 JacobianSolver::JacobianSolver() { singular_vector_.setConstant(1.0 / std::sqrt(6.0)); }
 
@@ -45,9 +110,8 @@ void JacobianSolver::solve(const spatial::Matrix6d& J, const spatial::Vector6d& 
 
 RedundantJacobianSolver::RedundantJacobianSolver(int dof)
     : dof_(dof),
-      J_(TaskJacobian::Zero(6, dof)),
-      llt_M_(dof),
-      Minv_Jt_(TaskJacobianTransposed::Zero(dof, 6)),
+      J_(ArmJacobian::Zero()),
+      Minv_Jt_(ArmJacobianTransposed::Zero()),
       J_bar_(TaskJacobianTransposed::Zero(dof, 6)),
       lambda_(spatial::Matrix6d::Identity()),
       scratch_(JointVector::Zero(dof)) {
@@ -58,14 +122,16 @@ void RedundantJacobianSolver::compute(const TaskJacobian& J, const JointMatrix& 
                                       double lambda_max) {
   J_ = J;
   llt_M_.compute(M);
-  Minv_Jt_ = llt_M_.solve(J.transpose());
+  ArmJacobian J_Minv = J_;
+  choleskyRightSolveInPlace(llt_M_, J_Minv);  // J M⁻¹
+  Minv_Jt_ = J_Minv.transpose();              // M⁻¹ Jᵀ (M symmetric)
   // Λ⁻¹ = J M⁻¹ Jᵀ (Khatib 1987, eq. 51).
   spatial::Matrix6d lambda_inv;
-  lambda_inv.noalias() = J * Minv_Jt_;
+  lambda_inv.noalias() = J_ * Minv_Jt_;
   // σ_min(J)² = λ_min(J Jᵀ), by one warm-started inverse power iteration per call on (J Jᵀ)⁻¹
   // (Golub & Van Loan, Matrix Computations, §7.6.1); near the threshold the exact eigenvalue.
   spatial::Matrix6d JJt;
-  JJt.noalias() = J * J.transpose();
+  JJt.noalias() = J_ * J_.transpose();
   llt_JJt_.compute(JJt);
   const spatial::Vector6d u = llt_JJt_.solve(singular_vector_);
   const double u_norm = u.norm();
@@ -92,7 +158,11 @@ void RedundantJacobianSolver::compute(const TaskJacobian& J, const JointMatrix& 
     lambda_inv.diagonal().array() += lambda2 * trace_Minv / dof_;
   }
   llt_JJt_.compute(lambda_inv);
-  lambda_ = llt_JJt_.solve(spatial::Matrix6d::Identity());
+  // Λ = I (Λ⁻¹)⁻¹, solved by rows: what the column-wise solve (LLT::solve(I)) leaves in (i, j)
+  // lands in (j, i). Λ is symmetric up to round-off; the transpose keeps that rounding.
+  spatial::Matrix6d lambda_transposed = spatial::Matrix6d::Identity();
+  choleskyRightSolveInPlace(llt_JJt_, lambda_transposed);
+  lambda_ = lambda_transposed.transpose();
   // J̄ = M⁻¹ Jᵀ Λ (Khatib 1987, eq. 52).
   J_bar_.noalias() = Minv_Jt_ * lambda_;
 }

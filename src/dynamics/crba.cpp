@@ -7,6 +7,10 @@ namespace taskframe::dynamics {
 const Eigen::MatrixXd& crba(const model::RobotModel& model, model::Workspace& ws,
                             const Eigen::VectorXd& q) {
   kinematics::forwardKinematics(model, ws, q);
+  return crbaAtPose(model, ws);
+}
+
+const Eigen::MatrixXd& crbaAtPose(const model::RobotModel& model, model::Workspace& ws) {
   const int n = model.dof();
   Eigen::MatrixXd& H = ws.M_theta;
   for (int i = 0; i < n; ++i) ws.axis_world[i] = ws.T_world_body[i].linear() * model.bodies[i].axis;

@@ -24,6 +24,17 @@ const Eigen::VectorXd& nonlinearEffects(const model::RobotModel& model, model::W
   return rnea(model, ws, q, qd, ws.qdd, true);
 }
 
+const Eigen::VectorXd& gravityAtPose(const model::RobotModel& model, model::Workspace& ws) {
+  ws.qdd.setZero();
+  return rneaAtPose(model, ws, ws.qdd, ws.qdd, true);
+}
+
+const Eigen::VectorXd& nonlinearEffectsAtPose(const model::RobotModel& model, model::Workspace& ws,
+                                              const Eigen::VectorXd& qd) {
+  ws.qdd.setZero();
+  return rneaAtPose(model, ws, qd, ws.qdd, true);
+}
+
 const Eigen::VectorXd& forwardDynamics(const model::RobotModel& model, model::Workspace& ws,
                                        const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                        const Eigen::VectorXd& tau) {
@@ -35,8 +46,8 @@ const Eigen::VectorXd& forwardDynamics(const model::RobotModel& model, model::Wo
   return ws.qdd;
 }
 
-double kineticEnergy(const model::RobotModel& model, model::Workspace& ws,
-                     const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+double kineticEnergy(const model::RobotModel& model, model::Workspace& ws, const Eigen::VectorXd& q,
+                     const Eigen::VectorXd& qd) {
   kinematics::forwardKinematics(model, ws, q);
   if (model.usesJointCoordinates()) {
     ws.theta_dot = qd;

@@ -8,6 +8,12 @@ const Eigen::VectorXd& rnea(const model::RobotModel& model, model::Workspace& ws
                             const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                             const Eigen::VectorXd& qdd, bool with_gravity) {
   kinematics::forwardKinematics(model, ws, q);
+  return rneaAtPose(model, ws, qd, qdd, with_gravity);
+}
+
+const Eigen::VectorXd& rneaAtPose(const model::RobotModel& model, model::Workspace& ws,
+                                  const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                                  bool with_gravity) {
   if (model.usesJointCoordinates()) {
     ws.theta_dot = qd;
     ws.theta_ddot = qdd;
@@ -26,7 +32,8 @@ const Eigen::VectorXd& rnea(const model::RobotModel& model, model::Workspace& ws
     const Eigen::Vector3d a_com =
         ws.acceleration[i] + ws.omega_dot[i].cross(in.com) + w.cross(w.cross(in.com));
     ws.force[i] = in.mass * a_com;
-    ws.moment[i] = in.inertia * ws.omega_dot[i] + w.cross(in.inertia * w) + in.com.cross(ws.force[i]);
+    ws.moment[i] =
+        in.inertia * ws.omega_dot[i] + w.cross(in.inertia * w) + in.com.cross(ws.force[i]);
     if (i + 1 < n) {
       const Eigen::Matrix3d& R = ws.T_parent_body[i + 1].linear();
       const Eigen::Vector3d f_child = R * ws.force[i + 1];

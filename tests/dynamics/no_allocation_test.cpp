@@ -56,6 +56,14 @@ TEST_CASE("kinematics and dynamics allocate nothing once the workspace exists",
     CHECK(allocationsIn([&] { sink += kinematics::toolJdotQdot(robot, ws, q, qd)[0]; }) == 0);
     CHECK(allocationsIn(
               [&] { sink += kinematics::pointJdotQdot(robot, ws, q, qd, last, point)[0]; }) == 0);
+    CHECK(allocationsIn([&] {
+            sink += kinematics::pointJacobianAtPose(robot, ws, last, point)(0, 0);
+            sink += kinematics::pointJdotQdotAtPose(robot, ws, qd, last, point)[0];
+            sink += dynamics::crbaAtPose(robot, ws)(0, 0);
+            sink += dynamics::rneaAtPose(robot, ws, qd, qdd)[0];
+            sink += dynamics::gravityAtPose(robot, ws)[0];
+            sink += dynamics::nonlinearEffectsAtPose(robot, ws, qd)[0];
+          }) == 0);
     CHECK(std::isfinite(sink));
   }
 }

@@ -8,6 +8,8 @@
 #include "taskframe/dynamics/crba.hpp"
 #include "taskframe/dynamics/dynamics.hpp"
 #include "taskframe/dynamics/rnea.hpp"
+#include "taskframe/kinematics/forward_kinematics.hpp"
+#include "taskframe/kinematics/jacobian.hpp"
 
 namespace {
 
@@ -174,5 +176,33 @@ TEST_CASE("zero-torque forward dynamics conserves T + U over 2 s (RK4)", "[dynam
     }
     INFO("max |ΔE| = " << max_drift << " J, max T = " << max_kinetic << " J");
     CHECK(max_drift <= 1e-6 * max_kinetic);
+  }
+}
+
+TEST_CASE(
+    "the …AtPose terms after one forward kinematics equal the self-contained ones, to the bit",
+    "[dynamics][properties]") {
+  // The hybrid controller runs forwardKinematics once per step and reads J, J̇ q̇, M and n from
+  // its poses; they must be the very numbers the functions that take q compute.
+  std::mt19937 rng(47);
+  for (const auto& robot : testing::propertyRobots()) {
+    INFO(robot.name);
+    model::Workspace ws(robot), own(robot);
+    Eigen::VectorXd q, qd;
+    testing::randomState(robot, rng, q, qd);
+    const int last = robot.dof() - 1;
+    const Eigen::Vector3d point(0.1, -0.05, 0.2);
+    kinematics::forwardKinematics(robot, ws, q);
+    CHECK(kinematics::pointJacobianAtPose(robot, ws, last, point) ==
+          kinematics::pointJacobian(robot, own, q, last, point));
+    CHECK(kinematics::pointJdotQdotAtPose(robot, ws, qd, last, point) ==
+          kinematics::pointJdotQdot(robot, own, q, qd, last, point));
+    CHECK(dynamics::crbaAtPose(robot, ws) == dynamics::crba(robot, own, q));
+    CHECK(dynamics::nonlinearEffectsAtPose(robot, ws, qd) ==
+          dynamics::nonlinearEffects(robot, own, q, qd));
+    CHECK(dynamics::gravityAtPose(robot, ws) == dynamics::gravity(robot, own, q));
+    const Eigen::VectorXd qdd = Eigen::VectorXd::Constant(robot.dof(), 0.4);
+    CHECK(dynamics::rneaAtPose(robot, ws, qd, qdd, false) ==
+          dynamics::rnea(robot, own, q, qd, qdd, false));
   }
 }

@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <random>
 
 #include "hybrid_fixture.hpp"
 #include "support/taskframe_cli.hpp"
@@ -226,6 +227,41 @@ TEST_CASE(
   CHECK(delta_tau.norm() >= 0.1);  // N·m: the posture task acts
   CHECK((J * (qdd - qdd0)).norm() <= 1e-9 * (1 + (qdd - qdd0).norm()));
   CHECK((J_bar.transpose() * delta_tau).norm() <= 1e-9 * delta_tau.norm());
+}
+
+TEST_CASE("7 joints: J̄ and Λ are those of Eigen's Cholesky solves, to the bit") {
+  // RedundantJacobianSolver solves with M and Λ⁻¹ in its own loops, in the order of operations of
+  // Eigen's LLT::solve (jacobian_solve.cpp), so that the controller's results are Eigen's.
+  std::mt19937 rng(15);
+  std::uniform_real_distribution<double> u(-1, 1);
+  control::RedundantJacobianSolver solver(7);
+  int checked = 0;
+  for (int trial = 0; trial < 50; ++trial) {
+    control::JointMatrix A(7, 7);
+    control::TaskJacobian J(6, 7);
+    for (int i = 0; i < A.size(); ++i) A.data()[i] = u(rng);
+    for (int i = 0; i < J.size(); ++i) J.data()[i] = u(rng);
+    const control::JointMatrix M = A * A.transpose() + 0.1 * control::JointMatrix::Identity(7, 7);
+    solver.compute(J, M, 0.05);
+    if (solver.dampedActive()) continue;  // Λ damped: not the plain inverse
+    ++checked;
+    const Eigen::LLT<control::JointMatrix> llt_M(M);
+    const control::TaskJacobianTransposed Minv_Jt = llt_M.solve(J.transpose());
+    spatial::Matrix6d lambda_inv;
+    lambda_inv.noalias() = J * Minv_Jt;
+    const spatial::Matrix6d lambda =
+        Eigen::LLT<spatial::Matrix6d>(lambda_inv).solve(spatial::Matrix6d::Identity());
+    control::TaskJacobianTransposed J_bar(7, 6);
+    J_bar.noalias() = Minv_Jt * lambda;
+#ifdef EIGEN_VECTORIZE_FMA  // Eigen's kernels fuse multiply-adds: the same to round-off only
+    CHECK((solver.taskInertia() - lambda).norm() <= 1e-12 * lambda.norm());
+    CHECK((solver.inverse() - J_bar).norm() <= 1e-12 * J_bar.norm());
+#else
+    CHECK(solver.taskInertia() == lambda);
+    CHECK(solver.inverse() == J_bar);
+#endif
+  }
+  CHECK(checked >= 40);  // random J: rarely within the damping region
 }
 
 TEST_CASE("7 joints: the step allocates nothing") {

@@ -62,7 +62,7 @@ class JacobianSolver {
 /// (so that M = I gives the unweighted damped least squares). Preallocated, allocation-free.
 class RedundantJacobianSolver {
  public:
-  /// For an arm of `dof` joints (6 < dof ≤ kMaxJoints).
+  /// For an arm of `dof` joints (6 < dof ≤ kMaxJoints, i.e. 7; compute() needs dof = 7).
   explicit RedundantJacobianSolver(int dof);
 
   /// Factorizes M (n×n, symmetric positive definite) and J M⁻¹ Jᵀ for J (6×n, W rows).
@@ -79,10 +79,18 @@ class RedundantJacobianSolver {
   bool dampedActive() const { return dls_active_; }
 
  private:
+  // The factorizations and products at compile-time size n = kMaxJoints = 7, the one redundant
+  // arm size (Eigen unrolls them; the same operations as at run-time size).
+  static_assert(kMaxJoints == 7, "one redundant degree of freedom");
+  using ArmMatrix = Eigen::Matrix<double, kMaxJoints, kMaxJoints>;
+  using ArmJacobian = Eigen::Matrix<double, 6, kMaxJoints>;
+  using ArmJacobianTransposed = Eigen::Matrix<double, kMaxJoints, 6>;
+
   int dof_;
-  TaskJacobian J_;
-  Eigen::LLT<JointMatrix> llt_M_;
-  TaskJacobianTransposed Minv_Jt_, J_bar_;
+  ArmJacobian J_;
+  Eigen::LLT<ArmMatrix> llt_M_;
+  ArmJacobianTransposed Minv_Jt_;
+  TaskJacobianTransposed J_bar_;
   spatial::Matrix6d lambda_;
   Eigen::LLT<spatial::Matrix6d> llt_JJt_;
   spatial::Vector6d singular_vector_;  // left singular vector estimate of σ_min(J)

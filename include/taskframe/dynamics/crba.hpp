@@ -13,4 +13,8 @@ namespace taskframe::dynamics {
 const Eigen::MatrixXd& crba(const model::RobotModel& model, model::Workspace& ws,
                             const Eigen::VectorXd& q);
 
+/// crba at the joint poses that ws holds from the last kinematics::forwardKinematics(model, ws, q),
+/// running none of its own (for a caller that needs several terms at one q). Result in ws.M.
+const Eigen::MatrixXd& crbaAtPose(const model::RobotModel& model, model::Workspace& ws);
+
 }  // namespace taskframe::dynamics

@@ -16,6 +16,12 @@ const Eigen::VectorXd& rnea(const model::RobotModel& model, model::Workspace& ws
                             const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                             const Eigen::VectorXd& qdd, bool with_gravity = true);
 
+/// rnea at the joint poses that ws holds from the last kinematics::forwardKinematics(model, ws, q),
+/// running none of its own (for a caller that needs several terms at one q). Result in ws.tau.
+const Eigen::VectorXd& rneaAtPose(const model::RobotModel& model, model::Workspace& ws,
+                                  const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                                  bool with_gravity = true);
+
 /// The forward (velocity and acceleration) pass of RNEA: kinematics::linkVelocitiesAndAccelerations
 /// under its former name, kept so that existing callers compile.
 inline void forwardPass(const model::RobotModel& model, model::Workspace& ws, bool with_gravity) {

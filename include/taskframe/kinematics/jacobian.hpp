@@ -16,6 +16,12 @@ const Eigen::MatrixXd& pointJacobian(const model::RobotModel& model, model::Work
                                      const Eigen::VectorXd& q, int body,
                                      const Eigen::Vector3d& point_link);
 
+/// pointJacobian at the joint poses that ws holds from the last
+/// kinematics::forwardKinematics(model, ws, q), running none of its own: for a caller that needs
+/// several terms at one q (the hybrid controller's step). Result in ws.jacobian.
+const Eigen::MatrixXd& pointJacobianAtPose(const model::RobotModel& model, model::Workspace& ws,
+                                           int body, const Eigen::Vector3d& point_link);
+
 /// 6×n Jacobian of the tool frame's origin and orientation. Result in ws.jacobian.
 const Eigen::MatrixXd& toolJacobian(const model::RobotModel& model, model::Workspace& ws,
                                     const Eigen::VectorXd& q);
@@ -25,6 +31,12 @@ const Eigen::MatrixXd& toolJacobian(const model::RobotModel& model, model::Works
 spatial::Vector6d pointJdotQdot(const model::RobotModel& model, model::Workspace& ws,
                                 const Eigen::VectorXd& q, const Eigen::VectorXd& qd, int body,
                                 const Eigen::Vector3d& point_link);
+
+/// pointJdotQdot at the joint poses of the last kinematics::forwardKinematics on ws (sets
+/// ws.theta_dot, ws.theta_ddot = 0 and the links' velocities and accelerations).
+spatial::Vector6d pointJdotQdotAtPose(const model::RobotModel& model, model::Workspace& ws,
+                                      const Eigen::VectorXd& qd, int body,
+                                      const Eigen::Vector3d& point_link);
 
 /// J̇(q, q̇) q̇ of the tool frame.
 spatial::Vector6d toolJdotQdot(const model::RobotModel& model, model::Workspace& ws,
