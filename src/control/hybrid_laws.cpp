@@ -26,7 +26,7 @@ Vector6d taskAcceleration(const AxisCommand& command, const Vector6d& twist_task
   for (int i = 0; i < 6; ++i) {
     a_task[i] =
         command.force[i]
-            ? -gains.force_kd[i] * twist_task[i]
+            ? -gains.force_kd[i] * twist_task[i] + gains.motion_ki[i] * error_integral_task[i]
             : command.accel_ref[i] + gains.motion_kd[i] * (command.twist_ref[i] - twist_task[i]) +
                   gains.motion_kp[i] * error_task[i] + gains.motion_ki[i] * error_integral_task[i];
   }

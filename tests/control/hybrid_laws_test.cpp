@@ -61,7 +61,9 @@ TEST_CASE("force law: the integral stops at ±force_windup") {
   CHECK(F[2] == Approx(-10 + gains.force_kp[2] * -10 + gains.force_ki[2] * -0.05));
 }
 
-TEST_CASE("task acceleration: PID on motion axes, −K_vf V on force axes") {
+TEST_CASE(
+    "task acceleration: PID on motion axes, −K_vf V and the held motion integral on force "
+    "axes") {
   task::ControllerSettings gains;
   gains.motion_kp = Vector6d::Constant(100);
   gains.motion_kd = Vector6d::Constant(20);
@@ -71,13 +73,13 @@ TEST_CASE("task acceleration: PID on motion axes, −K_vf V on force axes") {
   Vector6d V, e, ie;
   V << 0.04, 0.001, -0.002, 0.01, -0.02, 0.12;
   e << 0.003, -0.002, 0, 0, 0, 0.01;
-  ie << 1e-4, 2e-4, 0, 0, 0, -3e-4;
+  ie << 1e-4, 2e-4, -5e-5, 2e-5, -1e-5, -3e-4;  // on z, w_x, w_y: what free space left there
   const Vector6d a = control::taskAcceleration(c, V, e, ie, gains);
   for (int i : {0, 1, 5}) {
     CHECK(a[i] == Approx(c.accel_ref[i] + 20 * (c.twist_ref[i] - V[i]) + 100 * e[i] + 300 * ie[i])
                       .margin(1e-12));
   }
-  for (int i : {2, 3, 4}) CHECK(a[i] == Approx(-40 * V[i]).margin(1e-15));
+  for (int i : {2, 3, 4}) CHECK(a[i] == Approx(-40 * V[i] + 300 * ie[i]).margin(1e-15));
 }
 
 TEST_CASE("moving frame: Ȧ V_T is the derivative of A V_T as the frame turns with the path") {

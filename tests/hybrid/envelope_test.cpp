@@ -176,3 +176,19 @@ TEST_CASE("unmodelled joint friction stiffer than the wrist's step keeps the pla
                    {"radius: 0.04", "radius: 0.03"},
                    {"solver_iterations: 30", "solver_iterations: 30\n  joint_friction: 0.4"}});
 }
+
+TEST_CASE(
+    "link masses 10 % heavier in the model: no jump of the moments at the approach-slide "
+    "switch") {
+  // In free space the motion integral holds the model's gravity error; when z, w_x, w_y become
+  // force axes at the slide, its held value keeps acting there (bumpless transfer) instead of
+  // vanishing, which put the error's moment (several times the 2 N × 4 cm the support holds) on
+  // the contact at once: the base tipped (tilt 0.4°, f_z max 3 N).
+  const task::HybridTask task = variant(
+      {{"f_z: -10", "f_z: -2"}, {"sim: {", "controller: {model: {link_mass_scale: 1.1}}\nsim: {"}},
+      true);
+  const sim::HybridRunResult run = sim::runHybrid(task, shortOptions(-1));
+  const Verdict v = envelopeTargets(task, run);
+  INFO(v.why);
+  CHECK(v.met);
+}

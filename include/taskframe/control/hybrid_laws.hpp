@@ -37,7 +37,10 @@ Vector6d forceCommand(const AxisCommand& command, const Vector6d& wrench_task,
 
 /// The commanded task acceleration (m/s², rad/s²). Motion axes: the PID
 /// a_T = V̇_d + K_d (V_d − V_T) + K_p e_T + K_i ∫ e_T dt; force axes: velocity damping
-/// a_T = −K_vf V_T (Khatib 1987, §5), which a rigid contact makes zero.
+/// a_T = −K_vf V_T (Khatib 1987, §5), which a rigid contact makes zero, plus K_i ∫ e_T dt as the
+/// motion axes left it (the integral no longer advances there): the model error it took over in
+/// free space stays compensated when the axis becomes force-controlled (bumpless transfer,
+/// Åström & Hägglund, PID Controllers, 1995, §3.5; docs/hybrid-control.md).
 Vector6d taskAcceleration(const AxisCommand& command, const Vector6d& twist_task,
                           const Vector6d& error_task, const Vector6d& error_integral_task,
                           const task::ControllerSettings& gains);
