@@ -54,6 +54,26 @@ std::string errorOf(const std::string& text) {
   return "ok";
 }
 
+/// A line appended to the base as line 11, the token its error must point at, and a part of
+/// the message.
+struct LineCase {
+  std::string line;
+  std::string token;
+  std::string message;
+};
+
+/// Each case's line is refused at its token's column with its message.
+void checkRefusals(const std::vector<LineCase>& cases) {
+  for (const LineCase& c : cases) {
+    INFO(c.line);
+    const std::string error = errorOf(edited({{11, c.line}}));
+    INFO(error);
+    const std::string where = "11:" + std::to_string(c.line.find(c.token) + 1) + ": error: ";
+    CHECK(error.rfind(where, 0) == 0);
+    CHECK(error.find(c.message) != std::string::npos);
+  }
+}
+
 }  // namespace
 
 TEST_CASE("The base task is valid") { CHECK(errorOf(edited({})) == "ok"); }
@@ -439,12 +459,7 @@ TEST_CASE("Friction on the plane: tangential natural constraints must be written
 }
 
 TEST_CASE("The plant/model split keys (issue 13) are read or refused at their position") {
-  struct Case {
-    std::string line;   // appended as line 11
-    std::string token;  // where the error must point
-    std::string message;
-  };
-  const std::vector<Case> cases = {
+  const std::vector<LineCase> cases = {
       {"scene: {joint_friction: [0.1, 0.2]}", "[0.1",
        "joint_friction has 2 entries; the robot has 6 joints"},
       {"scene: {joint_friction: [0.1, 0.1, -0.2, 0.1, 0.1, 0.1]}", "-0.2",
@@ -456,14 +471,7 @@ TEST_CASE("The plant/model split keys (issue 13) are read or refused at their po
       {"controller: {model: {robot: r.yaml}}", "robot", "unknown key 'robot' in controller.model"},
       {"sensor: {delay_steps: 11}", "11}", "sensor delay_steps must be in 0..10 (got 11)"},
   };
-  for (const Case& c : cases) {
-    INFO(c.line);
-    const std::string error = errorOf(edited({{11, c.line}}));
-    const std::string where = "11:" + std::to_string(c.line.find(c.token) + 1) + ": error: ";
-    CHECK(error.rfind(where, 0) == 0);
-    CHECK(error.find(c.message) != std::string::npos);
-    INFO(error);
-  }
+  checkRefusals(cases);
   const task::HybridTask t = task::readHybridTask(yaml::Reader::fromString(
       edited({{11,
                "controller: {model: {payload: {mass: 0.4, com: [0, 0, 0.01], inertia: {ixx: "
@@ -482,12 +490,7 @@ TEST_CASE("The plant/model split keys (issue 13) are read or refused at their po
 TEST_CASE(
     "A model payload relative to the plant's, a top-face grasp and relative expectation "
     "bounds are read, or refused at their position") {
-  struct Case {
-    std::string line;   // appended as line 11
-    std::string token;  // where the error must point
-    std::string message;
-  };
-  const std::vector<Case> cases = {
+  const std::vector<LineCase> cases = {
       {"controller: {model: {payload: {mass: 0.4, mass_scale: 0.5}}}", "0.5}",
        "controller.model.payload gives both mass and mass_scale: one fixes it"},
       {"controller: {model: {payload: {com: [0, 0, 0], com_offset: [0, 0, 0.01]}}}", "[0, 0, 0.01]",
@@ -501,14 +504,7 @@ TEST_CASE(
       {"expect: {f_z: {rms: {at_least: 0.05}}}", "{at_least", "missing 'relative'"},
       {"expect: {f_z: {rms: {relative: 0.02, of: f_z}}}", "of:", "unknown key 'of'"},
   };
-  for (const Case& c : cases) {
-    INFO(c.line);
-    const std::string error = errorOf(edited({{11, c.line}}));
-    INFO(error);
-    const std::string where = "11:" + std::to_string(c.line.find(c.token) + 1) + ": error: ";
-    CHECK(error.rfind(where, 0) == 0);
-    CHECK(error.find(c.message) != std::string::npos);
-  }
+  checkRefusals(cases);
   const task::HybridTask t = task::readHybridTask(yaml::Reader::fromString(
       edited({{11,
                "controller: {model: {payload: {mass_scale: 1.5, inertia_scale: 0.7, com_offset: "
