@@ -1,36 +1,23 @@
 // The README's main command end to end: `taskframe run tasks/cylinder_slide.yaml`.
-#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <catch2/catch.hpp>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
+#include "support/taskframe_cli.hpp"
+
 namespace {
 
+/// The built CLI with `args`, through the tests' one runner.
 int run(const std::string& args, std::string& out, std::string& err) {
-  // This process's own capture files: CTest runs the test cases in parallel processes.
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / "taskframe_hybrid_cli" / std::to_string(::getpid());
-  std::filesystem::create_directories(dir);
-  const std::string o = (dir / "stdout").string(), e = (dir / "stderr").string();
-  std::ostringstream command;
-  command << TASKFRAME_BINARY << " " << args << " >" << o << " 2>" << e;
-  const std::string cmd = command.str();
-  const int status = std::system(cmd.c_str());
-  auto slurp = [](const std::string& f) {
-    std::ifstream in(f);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  };
-  out = slurp(o);
-  err = slurp(e);
-  return WEXITSTATUS(status);
+  const taskframe::testing::CliResult r = taskframe::testing::runTaskframe(args);
+  out = r.out;
+  err = r.err;
+  return r.exit_code;
 }
 
 }  // namespace
