@@ -7,7 +7,7 @@ namespace taskframe::sim {
 JointFriction::JointFriction(const model::RobotModel& arm, const Eigen::VectorXd& b)
     : arm_(arm),
       ws_(arm),
-      b_(b.size() == 1 ? Eigen::VectorXd::Constant(arm.dof(), b[0]) : b),
+      b_(b),
       active_(b_.size() == arm.dof() && (b_.array() > 0).any()),
       M_plus_dtB_(arm.dof(), arm.dof()),
       ldlt_(arm.dof()),

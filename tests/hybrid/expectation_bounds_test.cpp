@@ -33,16 +33,22 @@ fs::path baseWith(const std::string& f_z_bounds, const fs::path& dir) {
   return file;
 }
 
+/// `taskframe run FILE FLAGS --no-report --out DIR/out`.
+taskframe::testing::CliResult runTask(const fs::path& file, const fs::path& dir,
+                                      const char* flags) {
+  std::ostringstream args;
+  args << "run '" << file.string() << "' " << flags << " --no-report --out '"
+       << (dir / "out").string() << "'";
+  return taskframe::testing::runTaskframe(args.str());
+}
+
 }  // namespace
 
 TEST_CASE("a relative expectation bound is judged against the reference's magnitude") {
   const fs::path dir = fs::temp_directory_path() / "taskframe-relative-bounds";
   SECTION("2 % of 10 N, at least 0.05 N: 0.2 N, met") {
     const fs::path file = baseWith("rms: {relative: 0.02, at_least: 0.05}, max: 0.5", dir);
-    std::ostringstream args;
-    args << "run '" << file.string() << "' --json --no-report --out '" << (dir / "out").string()
-         << "'";
-    const taskframe::testing::CliResult r = taskframe::testing::runTaskframe(args.str());
+    const taskframe::testing::CliResult r = runTask(file, dir, "--json");
     INFO(r.err);
     CHECK(r.exit_code == 0);
     const YAML::Node s = YAML::Load(r.out);
@@ -55,10 +61,7 @@ TEST_CASE("a relative expectation bound is judged against the reference's magnit
   }
   SECTION("1e-6 of 10 N: 1e-5 N, failed and named on stderr") {
     const fs::path file = baseWith("rms: {relative: 1.0e-6}", dir);
-    std::ostringstream args;
-    args << "run '" << file.string() << "' --quiet --no-report --out '" << (dir / "out").string()
-         << "'";
-    const taskframe::testing::CliResult r = taskframe::testing::runTaskframe(args.str());
+    const taskframe::testing::CliResult r = runTask(file, dir, "--quiet");
     CHECK(r.exit_code == 1);
     INFO(r.err);
     CHECK(r.err.find("an expectation failed: f_z rms ") != std::string::npos);

@@ -23,7 +23,8 @@ namespace taskframe::sim {
 
 class JointFriction {
  public:
-  /// `b`: N·m·s/rad (N·s/m on prismatic joints), one per joint or one for all; empty: none.
+  /// `b`: N·m·s/rad (N·s/m on prismatic joints), one per joint (the task reader expands a single
+  /// coefficient); empty: none.
   JointFriction(const model::RobotModel& arm, const Eigen::VectorXd& b);
 
   bool active() const { return active_; }
