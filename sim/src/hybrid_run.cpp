@@ -394,7 +394,7 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   robot.setState(start.q, zero);
   CylinderScene scene(world, robot, scene_options);
   addLinkColliders(robot, arm_world);
-  WristSensor sensor(settings.sensor, dt);
+  WristSensor sensor(settings.sensor, dt, controlPeriod(task));
   JointFriction joint_friction(arm_world, settings.scene.joint_friction);
 
   // The controller (no Bullet inside).
@@ -419,6 +419,13 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   control::FaultMonitorOptions monitor_options = faultMonitorOptions(
       task.faults, settings.sensor.noise_force_sd > 0 || settings.sensor.noise_torque_sd > 0,
       std::max(task.contact.friction, settings.scene.plane.friction));
+  // A compliant plane's stiffness, as the velocity interface's gain design takes it: the
+  // controller's assumption about its contact (the slip check lets the contact's own sinking be).
+  if (settings.scene.plane.stiffness)
+    monitor_options.contact.normal_stiffness = *settings.scene.plane.stiffness;
+  monitor_options.contact.period = controlPeriod(task);
+  monitor_options.contact.period_steps =
+      std::max(1, static_cast<int>(std::lround(controlPeriod(task) / dt)));
   // A simulated plant waits for its controller: no deadline unless the caller sets one (a step
   // time measured here would also depend on the machine's load, docs/reliability.md).
   monitor_options.watchdog.step_time = options.watchdog_step_time >= 0

@@ -62,8 +62,24 @@ const Vector6d& SensorMonitor::check(const Vector6d& reading, bool range) {
 
 // --- ContactMonitor -------------------------------------------------------------------------
 
+ContactMonitor::ContactMonitor(const ContactMonitorOptions& options)
+    : options_(options),
+      f_z_history_(static_cast<std::size_t>(std::max(1, options.period_steps)) + 1, 0.0) {}
+
+double ContactMonitor::normalForceRate(double f_z) {
+  const int n = static_cast<int>(f_z_history_.size());
+  f_z_history_[checks_ % n] = f_z;
+  ++checks_;
+  if (checks_ < n) return 0;
+  // The oldest kept estimate is one period old.
+  return (f_z - f_z_history_[checks_ % n]) / options_.period;
+}
+
 void ContactMonitor::check(const AxisCommand& command, const ControllerState& state) {
   bool slip = false, obstacle = false;
+  // The compliant contact's own motion along its normal, v_z = ḟ_z / k (Hooke: z = z_0 + f_z / k,
+  // f_z the payload's force on the environment, < 0 pressing).
+  const double v_contact_z = normalForceRate(state.wrench_task[2]) / options_.normal_stiffness;
   if (command.in_contact) {
     double normal = 0;  // N, the largest force on a force-controlled translational axis
     for (int i = 0; i < 3; ++i)
@@ -73,11 +89,11 @@ void ContactMonitor::check(const AxisCommand& command, const ControllerState& st
     for (int i = 0; i < 3; ++i) {
       const double f = std::abs(state.wrench_task[i]);
       if (command.force[i]) {
-        // The contact holds v_i = 0 here: motion with the force still present is the grip
-        // moving through the payload.
+        // The contact holds v_i = 0 here (v_z = ḟ_z / k on a compliant one): other motion with the
+        // force still present is the grip moving through the payload.
         const double f_min = options_.slip_force_fraction * std::abs(command.wrench_ref[i]);
-        slip = slip ||
-               (std::abs(state.twist_task[i]) > options_.slip_speed && f >= f_min && f_min > 0);
+        const double v_through = state.twist_task[i] - (i == 2 ? v_contact_z : 0.0);
+        slip = slip || (std::abs(v_through) > options_.slip_speed && f >= f_min && f_min > 0);
       } else {
         // A motion axis: its natural constraint is f_i = 0, so a force is something in the way.
         obstacle = obstacle || f > obstacle_limit;

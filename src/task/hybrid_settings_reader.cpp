@@ -241,7 +241,7 @@ ControllerSettings readController(const yaml::Reader& r, const YAML::Node& node)
 
 SensorSettings readSensor(const yaml::Reader& r, const YAML::Node& node) {
   SensorSettings s;
-  r.expectKeys(node, "sensor", {"bias", "noise", "filter_hz", "delay_steps"});
+  r.expectKeys(node, "sensor", {"bias", "noise", "filter_hz", "delay_steps", "sampling"});
   if (auto v = r.optional(node, "bias")) s.bias = r.vector(*v, "sensor bias", 6);
   if (auto n = r.optional(node, "noise")) {
     r.expectKeys(*n, "sensor.noise", {"force_sd", "torque_sd"});
@@ -256,6 +256,9 @@ SensorSettings readSensor(const yaml::Reader& r, const YAML::Node& node) {
                      std::to_string(SensorSettings::kMaxDelaySteps) + " (got " +
                      std::to_string(s.delay_steps) + ")");
   }
+  if (auto v = r.optional(node, "sampling"))
+    if (r.choice(*v, "sensor sampling", {"instant", "period-mean"}) == "period-mean")
+      s.sampling = SensorSettings::Sampling::kPeriodMean;
   return s;
 }
 

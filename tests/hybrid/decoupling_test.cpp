@@ -1,6 +1,7 @@
 // The decoupling properties of issue 4 (tests 1–5): a reference step or a push on one axis must
 // leave the other controlled quantities nearly untouched. Bounds are the issue's; every measured
 // value is Bullet's ground truth.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <iomanip>
 #include <map>
@@ -183,6 +184,32 @@ TEST_CASE("without the decoupling (law jacobian-transpose) the motion steps reac
   CHECK(transpose.normalized(m_y, v_x) > 1.0);
   CHECK(transpose.max_off_diagonal > 10 * decoupled.max_off_diagonal);
   CHECK_FALSE(transpose.met);
+}
+
+TEST_CASE("the impedance law's coupling matrix: worse than the decoupled law's on the force axes") {
+  // Issue 17's comparison: the Cartesian impedance with the force fed forward has no force
+  // feedback, so what a motion step does to the contact wrench stays there (measured: f_z 29 %
+  // after the v_x step, the force rows' largest entry 1701 %, against 2.7 % for the decoupled law).
+  const sim::CouplingMatrix decoupled = couplingOn(100);
+  const sim::CouplingMatrix impedance = couplingOn(100, task::ControllerSettings::Law::kImpedance);
+  const int v_x = 0, f_z = 2, m_x = 3, m_y = 4;
+  double decoupled_force_rows = 0, impedance_force_rows = 0;  // largest entry of f_z, m_x, m_y
+  for (int i : {f_z, m_x, m_y}) {
+    for (int j = 0; j < 6; ++j) {
+      if (i == j) continue;
+      decoupled_force_rows = std::max(decoupled_force_rows, decoupled.normalized(i, j));
+      impedance_force_rows = std::max(impedance_force_rows, impedance.normalized(i, j));
+    }
+  }
+  INFO("force rows' largest entry: impedance " << 100 * impedance_force_rows << " %, decoupled "
+                                               << 100 * decoupled_force_rows << " %; f_z after v_x "
+                                               << 100 * impedance.normalized(f_z, v_x) << " %");
+  CHECK_FALSE(impedance.contact_lost);
+  CHECK(decoupled_force_rows <= 0.05);
+  CHECK(impedance_force_rows > 10 * decoupled_force_rows);
+  CHECK(impedance.normalized(f_z, v_x) > 0.2);
+  CHECK(impedance.normalized(m_y, v_x) > 1.0);
+  CHECK_FALSE(impedance.met);
 }
 
 TEST_CASE("task-frame errors do not depend on where the scene points (decoupling test 5)") {

@@ -317,6 +317,38 @@ TEST_CASE("monitor: a force on a motion axis beyond friction + 3 N for 5 steps i
   CHECK_FALSE(blocked.slip());
 }
 
+TEST_CASE(
+    "monitor: a compliant contact sinking as Hooke says is no slip, the same speed at a constant "
+    "force is") {
+  // A plane of k = 1e4 N/m pressed from −2 N towards −10 N at ḟ_z = −250 N/s: the payload sinks
+  // at v_z = ḟ_z / k = −2.5 cm/s (Hooke, z = z₀ + f_z / k), 25 % beyond the slip speed.
+  control::ContactMonitorOptions o;
+  o.normal_stiffness = 1e4;
+  o.period = 0.001;
+  o.period_steps = 1;
+  control::AxisCommand command;
+  command.in_contact = true;
+  command.force[2] = true;
+  command.wrench_ref[2] = -10;
+  control::ContactMonitor compliant(o), rigid{control::ContactMonitorOptions{}};
+  control::ContactMonitor constant_force(o);
+  control::ControllerState sinking, stuck;
+  const double f_dot = -250, v = f_dot / o.normal_stiffness;
+  REQUIRE(std::abs(v) > o.slip_speed);
+  for (int k = 0; k < 20; ++k) {
+    sinking.wrench_task[2] = -2 + f_dot * k * o.period;
+    sinking.twist_task[2] = v;
+    stuck.wrench_task[2] = -8;  // the same motion with the force standing still: the grip moves
+    stuck.twist_task[2] = v;
+    compliant.check(command, sinking);
+    rigid.check(command, sinking);
+    constant_force.check(command, stuck);
+  }
+  CHECK_FALSE(compliant.slip());
+  CHECK(rigid.slip());  // a rigid contact holds v_z = 0: the same motion is a slip there
+  CHECK(constant_force.slip());
+}
+
 TEST_CASE("controller: a NaN reading or a NaN joint state never yields a non-finite torque") {
   const task::HybridTask task = shortTaskWithFaults("[]");
   control::HybridController c(task.robot, Eigen::Isometry3d::Identity(),

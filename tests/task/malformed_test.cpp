@@ -470,6 +470,8 @@ TEST_CASE("The plant/model split keys (issue 13) are read or refused at their po
        "missing 'iyy' in controller.model.payload.inertia"},
       {"controller: {model: {robot: r.yaml}}", "robot", "unknown key 'robot' in controller.model"},
       {"sensor: {delay_steps: 11}", "11}", "sensor delay_steps must be in 0..10 (got 11)"},
+      {"sensor: {sampling: mean}", "mean}",
+       "sensor sampling 'mean' is not one of: instant, period-mean"},
   };
   checkRefusals(cases);
   const task::HybridTask t = task::readHybridTask(yaml::Reader::fromString(
@@ -477,7 +479,7 @@ TEST_CASE("The plant/model split keys (issue 13) are read or refused at their po
                "controller: {model: {payload: {mass: 0.4, com: [0, 0, 0.01], inertia: {ixx: "
                "0.001, iyy: 0.002, izz: 0.0005}}}}"},
               {12, "scene: {joint_friction: 0.3}"},
-              {13, "sensor: {delay_steps: 1}"}}),
+              {13, "sensor: {delay_steps: 1, sampling: period-mean}"}}),
       kFile));
   const task::ControllerSettings::ModelPayload& m = t.settings.controller.model_payload;
   CHECK(m.mass.value() == 0.4);
@@ -485,6 +487,7 @@ TEST_CASE("The plant/model split keys (issue 13) are read or refused at their po
   CHECK(m.inertia.value() == Eigen::Vector3d(0.001, 0.002, 0.0005));
   CHECK(t.settings.scene.joint_friction == Eigen::VectorXd::Constant(6, 0.3));
   CHECK(t.settings.sensor.delay_steps == 1);
+  CHECK(t.settings.sensor.sampling == task::SensorSettings::Sampling::kPeriodMean);
 }
 
 TEST_CASE(

@@ -1,8 +1,8 @@
 // The velocity interface (issue 17) on the cylinder task: the targets of
 // tasks/cylinder_slide_velocity.yaml (f_z rms ≤ 5 % of 10 N, path error ≤ 1 mm) on a rigid plane
 // and on compliant planes, judged on Bullet's ground truth (contact manifolds, the payload
-// body's pose), never on the controller's estimate; and the impedance law on the torque
-// interface for comparison.
+// body's pose), never on the controller's estimate; the torque interface's decoupled law on the
+// compliant planes' range too; and the impedance law on the torque interface for comparison.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
@@ -126,4 +126,30 @@ TEST_CASE(
   // on the same torque interface (the velocity interface's rigid-plane figure is reported for
   // comparison: docs/hybrid-control.md).
   CHECK(fi.fz_rms > 2 * fh.fz_rms);
+}
+
+TEST_CASE("the torque interface's slide meets its targets on compliant planes, 1e4 and 1e7 N/m") {
+  // tasks/cylinder_slide.yaml (decoupled law, its default gains) on the corner path with the
+  // plane's stiffness at the ends of issue 17's range. At 1e4 N/m the force loop presses the
+  // payload 1 mm into the plane at up to 2 cm/s: the contact's own motion v_z = ḟ_z / k, which
+  // the slip detector must not take for the grip letting go (before it knew the stiffness it
+  // stopped the slide into the safe hold 75 ms in).
+  const std::string file = sourceFile("tasks/cylinder_slide.yaml");
+  for (const char* stiffness : {"1.0e4", "1.0e7"}) {
+    std::string text = withStiffness(readText(file), stiffness);
+    const std::size_t a = text.find("points: [[");
+    const std::size_t b = text.find("]]", a);
+    std::ostringstream edited;
+    edited << text.substr(0, a) << "points: " << kCornerPath << text.substr(b + 2);
+    const task::HybridTask task = parse(edited.str(), file);
+    REQUIRE(task.settings.scene.plane.stiffness);
+    const sim::HybridRunResult run = sim::runHybrid(task, shortOptions(-1));
+    const Figures f = figures(task, run);
+    INFO("plane stiffness " << stiffness << ": f_z rms " << f.fz_rms << " N, max " << f.fz_max
+                            << " N, path " << f.path_max * 1e3 << " mm");
+    REQUIRE(f.completed);
+    CHECK_FALSE(f.lost);
+    CHECK(f.fz_rms <= 0.05 * 10);
+    CHECK(f.path_max <= 1e-3);
+  }
 }

@@ -17,6 +17,8 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <limits>
+#include <vector>
 
 #include "taskframe/control/hybrid_controller.hpp"
 
@@ -86,21 +88,33 @@ struct ContactMonitorOptions {
   /// Coulomb coefficient of the contact: up to μ |f̂_n| on a motion axis is friction, where f̂_n
   /// is the largest force on a force-controlled translational axis (the normal force).
   double friction = 0;
+  /// N/m: the contact's stiffness along the task frame's z (a compliant plane's normal);
+  /// infinity: rigid. A compliant contact moves with its force, v_z = ḟ_z / k (the payload sinks
+  /// as it presses harder), which is not a slip.
+  double normal_stiffness = std::numeric_limits<double>::infinity();
+  /// s: the controller's period, over which ḟ is differenced; steps of it per check.
+  double period = 0.001;
+  int period_steps = 1;
   int steps = 5;  ///< consecutive control steps
 };
 
 /// Slip and obstacle detection from the controller's own estimates (task frame T).
 class ContactMonitor {
  public:
-  explicit ContactMonitor(const ContactMonitorOptions& options = {}) : options_(options) {}
+  explicit ContactMonitor(const ContactMonitorOptions& options = {});
   /// After a controller step: `command` as given to it, `state` as it left it.
   void check(const AxisCommand& command, const ControllerState& state);
   bool slip() const { return slip_steps_ >= options_.steps; }
   bool obstacle() const { return obstacle_steps_ >= options_.steps; }
 
  private:
+  /// The rate of the estimated normal force over the last period (N/s); 0 until one has passed.
+  double normalForceRate(double f_z);
+
   ContactMonitorOptions options_;
   int slip_steps_ = 0, obstacle_steps_ = 0;
+  std::vector<double> f_z_history_;  // the last period_steps + 1 estimates of f_z (N)
+  long checks_ = 0;
 };
 
 struct WatchdogOptions {

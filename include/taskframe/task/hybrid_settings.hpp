@@ -238,6 +238,12 @@ struct SensorSettings {
   static constexpr int kMaxDelaySteps = 10;
   /// Whole sampling periods between the wrench and its reading (a transport delay), 0..10.
   int delay_steps = 0;
+  /// `sampling`: what a reading at the controller's tick is. kInstant (`instant`): the wrench at
+  /// that instant. kPeriodMean (`period-mean`): the mean of the wrench over the controller's
+  /// period (a sensor that samples faster than it reports and averages, a boxcar anti-aliasing
+  /// filter); the same as kInstant when the controller runs every physics step.
+  enum class Sampling { kInstant, kPeriodMean };
+  Sampling sampling = Sampling::kInstant;
 };
 
 /// `sim:` — the simulation run.

@@ -1,12 +1,14 @@
 #pragma once
 /// @file The wrist force/torque sensor model: the exact weld wrench plus a constant bias, white
 /// Gaussian noise, an optional first-order low-pass and an optional delay of whole samples (the
-/// task's `sensor:` section). Readings are the wrench the payload applies to the flange, tool axes,
+/// task's `sensor:` section), sampled at each physics step or averaged over the controller's
+/// period (`sampling`). Readings are the wrench the payload applies to the flange, tool axes,
 /// about the tool origin.
 
 #include <Eigen/Core>
 #include <array>
 #include <random>
+#include <vector>
 
 #include "taskframe/task/hybrid_settings.hpp"
 
@@ -14,8 +16,11 @@ namespace taskframe::sim {
 
 class WristSensor {
  public:
-  /// `seed` makes the noise reproducible. `dt` is the sampling period (s).
-  WristSensor(const task::SensorSettings& settings, double dt, unsigned seed = 1);
+  /// `dt`: the internal sampling period, one physics step (s). `reading_period`: the
+  /// controller's period (s), the window of `sampling: period-mean`. `seed` makes the noise
+  /// reproducible.
+  WristSensor(const task::SensorSettings& settings, double dt, double reading_period,
+              unsigned seed = 1);
 
   /// One reading from the exact wrench. Allocation-free.
   const Eigen::Matrix<double, 6, 1>& read(const Eigen::Matrix<double, 6, 1>& exact_tool);
@@ -28,6 +33,8 @@ class WristSensor {
   std::normal_distribution<double> normal_{0.0, 1.0};
   Eigen::Matrix<double, 6, 1> out_ = Eigen::Matrix<double, 6, 1>::Zero();
   std::array<Eigen::Matrix<double, 6, 1>, task::SensorSettings::kMaxDelaySteps + 1> delayed_{};
+  std::vector<Eigen::Matrix<double, 6, 1>> window_;  // the last exact wrenches averaged
+  long samples_ = 0;                                 // exact wrenches seen
   int head_ = 0;
 };
 
