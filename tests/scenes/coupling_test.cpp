@@ -1,0 +1,66 @@
+// The coupling matrix (decoupling test 4, `coupling:`) of the scenes beyond the horizontal plane
+// (issue 14; docs/hybrid-control.md, "Scenes"): a small step on each artificial reference of the
+// contact phase in turn, normalized by each row's own step response, on a plant whose contact
+// solve is converged. Where the matrix falls with the solver's iterations alone, the coupling
+// is the plant's solve, not the law's.
+#include <catch2/catch.hpp>
+#include <sstream>
+
+#include "scenes/scene_fixture.hpp"
+#include "taskframe/sim/hybrid_coupling.hpp"
+
+using namespace taskframe;
+
+namespace {
+
+/// tasks/`name` with `iterations` Bullet solver iterations and a `coupling:` section stepping
+/// `steps` in `phase`, 0.6 s into it; its matrix as `taskframe run` measures it.
+sim::CouplingMatrix couplingOf(const std::string& name, int iterations, const std::string& phase,
+                               const std::string& steps) {
+  std::ostringstream scene, coupling;
+  scene << "scene:\n  solver_iterations: " << iterations << "\n";
+  coupling << "coupling: {phase: " << phase << ", after: 0.6, observe: 0.4, steps: {" << steps
+           << "}, max: 0.05}\nexpect:";
+  task::HybridTask task =
+      scene_test::editedTask(name, {{"scene:\n", scene.str()}, {"expect:", coupling.str()}});
+  REQUIRE(task.coupling);
+  REQUIRE(task.settings.scene.solver_iterations == iterations);
+  sim::HybridRunOptions options = hybrid_test::shortOptions(-1);
+  double start = -1;
+  options.stop_time = 4.0;  // past the contact phase's start
+  for (const auto& p : sim::runHybrid(task, options).phases)
+    if (p.name == phase) start = p.start;
+  REQUIRE(start > 0);
+  options.stop_time = start + task.coupling->after + task.coupling->observe + 0.05;
+  return sim::measureCoupling(task, *task.coupling, options, sim::runHybrid(task, options));
+}
+
+void show(const sim::CouplingMatrix& m) {
+  INFO("largest off-diagonal entry " << 100 * m.max_off_diagonal << " % ("
+                                     << m.quantities[m.worst_row] << " after the step on "
+                                     << m.quantities[m.worst_column] << ")");
+  CHECK_FALSE(m.contact_lost);
+  CHECK(m.max_off_diagonal <= 0.05);
+  CHECK(m.met);
+}
+
+}  // namespace
+
+TEST_CASE("tilted plane: the coupling matrix is within 5 % on a converged plant") {
+  // tasks/tilted_slide.yaml at 100 iterations, as tasks/cylinder_coupling.yaml (measured: 2.0 %,
+  // m_x after the f_z step).
+  show(couplingOf("tilted_slide.yaml", 100, "slide",
+                  "v_x: 0.01, v_y: 0.002, f_z: -2.0, m_x: 0.02, m_y: 0.02, w_z: 0.02"));
+}
+
+TEST_CASE(
+    "stylus: the coupling matrix is within 5 % on a converged plant, and not at 30 iterations") {
+  // tasks/stylus_contour.yaml: v_y after the f_z step is the largest entry, 26 % at 30
+  // iterations, 6.9 % at 100, 1.0 % at 300 (measured): it falls with the plant's solve alone.
+  const std::string steps = "v_x: 0.01, v_y: 0.002, f_z: -1.0, w_x: 0.02, w_y: 0.02, w_z: 0.02";
+  const sim::CouplingMatrix converged = couplingOf("stylus_contour.yaml", 300, "trace", steps);
+  show(converged);
+  const sim::CouplingMatrix coarse = couplingOf("stylus_contour.yaml", 30, "trace", steps);
+  INFO("at 30 iterations: " << 100 * coarse.max_off_diagonal << " %");
+  CHECK(coarse.max_off_diagonal > 3 * converged.max_off_diagonal);
+}
