@@ -28,7 +28,15 @@ foreach(dir ${test_dirs})
         target_link_libraries(test_${name} PRIVATE taskframe_symbolic)  # GiNaC
       endif()
       add_dependencies(test_${name} taskframe)
-      catch_discover_tests(test_${name} TEST_PREFIX "${name}: " WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+      # [converged-plant] cases run Bullet at thousands of solver iterations: Release only (the
+      # same code runs under the sanitizers at the examples' own iterations).
+      if(TASKFRAME_SANITIZE)
+        set(test_spec TEST_SPEC "~[converged-plant]")
+      else()
+        set(test_spec "")
+      endif()
+      catch_discover_tests(test_${name} ${test_spec} TEST_PREFIX "${name}: "
+                           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     endif()
   endif()
 endforeach()

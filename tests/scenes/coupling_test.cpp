@@ -14,13 +14,14 @@ using namespace taskframe;
 namespace {
 
 /// tasks/`name` with `iterations` Bullet solver iterations and a `coupling:` section stepping
-/// `steps` in `phase`, 0.6 s into it; its matrix as `taskframe run` measures it.
+/// `steps` in `phase`, `after` s into it, observed for `observe` s; its matrix as `taskframe run`
+/// measures it.
 sim::CouplingMatrix couplingOf(const std::string& name, int iterations, const std::string& phase,
-                               const std::string& steps) {
+                               const std::string& steps, double after = 0.6, double observe = 0.4) {
   std::ostringstream scene, coupling;
   scene << "scene:\n  solver_iterations: " << iterations << "\n";
-  coupling << "coupling: {phase: " << phase << ", after: 0.6, observe: 0.4, steps: {" << steps
-           << "}, max: 0.05}\nexpect:";
+  coupling << "coupling: {phase: " << phase << ", after: " << after << ", observe: " << observe
+           << ", steps: {" << steps << "}, max: 0.05}\nexpect:";
   task::HybridTask task =
       scene_test::editedTask(name, {{"scene:\n", scene.str()}, {"expect:", coupling.str()}});
   REQUIRE(task.coupling);
@@ -30,7 +31,7 @@ sim::CouplingMatrix couplingOf(const std::string& name, int iterations, const st
   options.stop_time = 4.0;  // past the contact phase's start
   for (const auto& p : sim::runHybrid(task, options).phases)
     if (p.name == phase) start = p.start;
-  REQUIRE(start > 0);
+  REQUIRE(start >= 0);
   options.stop_time = start + task.coupling->after + task.coupling->observe + 0.05;
   return sim::measureCoupling(task, *task.coupling, options, sim::runHybrid(task, options));
 }
@@ -62,5 +63,20 @@ TEST_CASE(
   show(converged);
   const sim::CouplingMatrix coarse = couplingOf("stylus_contour.yaml", 30, "trace", steps);
   INFO("at 30 iterations: " << 100 * coarse.max_off_diagonal << " %");
+  CHECK(coarse.max_off_diagonal > 3 * converged.max_off_diagonal);
+}
+
+TEST_CASE("crank: the coupling matrix is within 5 % on a converged plant", "[converged-plant]") {
+  // tasks/turn_crank.yaml: the closed chain (arm, weld, handle, hinge) converges slowly under
+  // projected Gauss–Seidel. Measured, 0.6 s after the start, observed 0.4 s: the largest entry
+  // (m_y after the f_z step) 122 % at 100 iterations, 56 % at 300, 15 % at 1000, 1.5 % at 3000;
+  // here 0.5 s after (the w_z ramp's end) and observed 0.3 s: 62 % at 300, 1.8 % at 3000. Ten
+  // times slower under the sanitizers: a Release-only test (tests/CMakeLists.txt).
+  const std::string steps = "f_x: 0.5, f_y: 0.5, f_z: 0.5, m_x: 0.02, m_y: 0.02, w_z: 0.05";
+  const sim::CouplingMatrix converged =
+      couplingOf("turn_crank.yaml", 3000, "turn", steps, 0.5, 0.3);
+  show(converged);
+  const sim::CouplingMatrix coarse = couplingOf("turn_crank.yaml", 300, "turn", steps, 0.5, 0.3);
+  INFO("at 300 iterations: " << 100 * coarse.max_off_diagonal << " %");
   CHECK(coarse.max_off_diagonal > 3 * converged.max_off_diagonal);
 }
