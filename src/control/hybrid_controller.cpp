@@ -86,14 +86,17 @@ void HybridController::kinematics(const Eigen::VectorXd& q, const Eigen::VectorX
   state_.T_world_tool = motion_.T_world_tool = T_world_last * T_joint_tool_;
   const Eigen::Vector3d p_world_o = motion_.p_world_o = T_world_last * p_joint_o_;
   motion_.twist_world_o.noalias() = J_ * qd;
-  jdot_qdot_ = kinematics::pointJdotQdotAtPose(model_, ws_, qd, last_, p_link_o_);
-  M_ = dynamics::crbaAtPose(model_, ws_);
   if (gains_.law == task::ControllerSettings::Law::kDecoupled ||
       gains_.law == task::ControllerSettings::Law::kImpedance) {
-    n_ = dynamics::nonlinearEffectsAtPose(model_, ws_, qd);
+    // J̇_o q̇ and n = c + g from one velocity pass.
+    jdot_qdot_ =
+        dynamics::pointJdotQdotAndNonlinearEffectsAtPose(model_, ws_, qd, last_, p_link_o_);
+    n_ = ws_.tau;
   } else {
+    jdot_qdot_ = kinematics::pointJdotQdotAtPose(model_, ws_, qd, last_, p_link_o_);
     n_ = dynamics::gravityAtPose(model_, ws_);
   }
+  M_ = dynamics::crbaAtPose(model_, ws_);
   if (path_) {
     const Eigen::Vector2d p_plane = (T_plane_world_ * p_world_o).head<2>();
     state_.path_point = path_->closestPoint(p_plane, s_hint_, kPathWindow);

@@ -3,6 +3,7 @@
 #include "taskframe/dynamics/crba.hpp"
 #include "taskframe/dynamics/rnea.hpp"
 #include "taskframe/kinematics/forward_kinematics.hpp"
+#include "taskframe/kinematics/jacobian.hpp"
 
 namespace taskframe::dynamics {
 
@@ -33,6 +34,22 @@ const Eigen::VectorXd& nonlinearEffectsAtPose(const model::RobotModel& model, mo
                                               const Eigen::VectorXd& qd) {
   ws.qdd.setZero();
   return rneaAtPose(model, ws, qd, ws.qdd, true);
+}
+
+spatial::Vector6d pointJdotQdotAndNonlinearEffectsAtPose(const model::RobotModel& model,
+                                                         model::Workspace& ws,
+                                                         const Eigen::VectorXd& qd, int body,
+                                                         const Eigen::Vector3d& point_link) {
+  // J̇ q̇ from the pass with q̈ = 0 and no gravity (as kinematics::pointJdotQdotAtPose).
+  const spatial::Vector6d jdot_qdot =
+      kinematics::pointJdotQdotAtPose(model, ws, qd, body, point_link);
+  // The same pass with gravity: a_i += R_0iᵀ (−g), the base's −g carried into frame i (see the
+  // header); ω_i, ω̇_i and v_i are unchanged.
+  for (int i = 0; i < model.dof(); ++i) {
+    ws.acceleration[i].noalias() -= ws.T_world_body[i].linear().transpose() * model.gravity;
+  }
+  backwardPass(model, ws);
+  return jdot_qdot;
 }
 
 const Eigen::VectorXd& forwardDynamics(const model::RobotModel& model, model::Workspace& ws,

@@ -22,9 +22,12 @@ const Eigen::VectorXd& rneaAtPose(const model::RobotModel& model, model::Workspa
     ws.theta_ddot.noalias() = model.theta_from_q * qdd;
   }
   kinematics::linkVelocitiesAndAccelerations(model, ws, with_gravity);
+  return backwardPass(model, ws);
+}
 
-  // Backward pass, eqs. 7.110–7.112: force and moment (about the body origin) that the parent
-  // applies to body i, in body i's frame.
+const Eigen::VectorXd& backwardPass(const model::RobotModel& model, model::Workspace& ws) {
+  // Siciliano et al., Robotics, eqs. 7.110–7.112: force and moment (about the body origin) that
+  // the parent applies to body i, in body i's frame.
   const int n = model.dof();
   for (int i = n - 1; i >= 0; --i) {
     const model::Inertial& in = model.bodies[i].inertial;

@@ -63,6 +63,7 @@ TEST_CASE("kinematics and dynamics allocate nothing once the workspace exists",
             sink += dynamics::rneaAtPose(robot, ws, qd, qdd)[0];
             sink += dynamics::gravityAtPose(robot, ws)[0];
             sink += dynamics::nonlinearEffectsAtPose(robot, ws, qd)[0];
+            sink += dynamics::pointJdotQdotAndNonlinearEffectsAtPose(robot, ws, qd, last, point)[0];
           }) == 0);
     CHECK(std::isfinite(sink));
   }

@@ -5,6 +5,7 @@
 
 #include "taskframe/model/robot_model.hpp"
 #include "taskframe/model/workspace.hpp"
+#include "taskframe/spatial/types.hpp"
 
 namespace taskframe::dynamics {
 
@@ -26,6 +27,23 @@ const Eigen::VectorXd& nonlinearEffects(const model::RobotModel& model, model::W
 const Eigen::VectorXd& gravityAtPose(const model::RobotModel& model, model::Workspace& ws);
 const Eigen::VectorXd& nonlinearEffectsAtPose(const model::RobotModel& model, model::Workspace& ws,
                                               const Eigen::VectorXd& qd);
+
+/// kinematics::pointJdotQdotAtPose and nonlinearEffectsAtPose together, from one velocity pass,
+/// at the joint poses of the last kinematics::forwardKinematics(model, ws, q). Returns J̇(q, q̇) q̇
+/// of the point `point_link` (m, in link `body`'s file frame) as [a; ω̇] in base axes (m/s²,
+/// rad/s²); leaves n = c(q, q̇) + g(q) in ws.tau (N, N·m, generalized coordinates).
+///
+/// The forward pass runs once with q̈ = 0 and no gravity, which is J̇ q̇'s pass. Gravity enters
+/// RNEA linearly as a base acceleration −g (Siciliano et al., Robotics, 2009, §7.5, initial
+/// condition p̈₀ − g₀; Featherstone, Rigid Body Dynamics Algorithms, 2008, §5.3, a₀ = −a_g): the
+/// angular velocities and accelerations and the origins' velocities do not depend on it, and the
+/// origin of joint frame i accelerates by R_0iᵀ (−g) more (R_0i: frame i in the base, g in base
+/// axes), which is added before the backward pass. ws then holds what rneaAtPose(qd, 0, true)
+/// leaves (to rounding). O(n), allocation-free.
+spatial::Vector6d pointJdotQdotAndNonlinearEffectsAtPose(const model::RobotModel& model,
+                                                         model::Workspace& ws,
+                                                         const Eigen::VectorXd& qd, int body,
+                                                         const Eigen::Vector3d& point_link);
 
 /// q̈ = M⁻¹ (τ − c − g) by CRBA, RNEA and a Cholesky factorization. Result in ws.qdd.
 const Eigen::VectorXd& forwardDynamics(const model::RobotModel& model, model::Workspace& ws,

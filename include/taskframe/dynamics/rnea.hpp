@@ -22,6 +22,14 @@ const Eigen::VectorXd& rneaAtPose(const model::RobotModel& model, model::Workspa
                                   const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
                                   bool with_gravity = true);
 
+/// The backward (force) pass of RNEA, after a forward pass on ws at the poses of the last
+/// kinematics::forwardKinematics: from ws.omega, ws.omega_dot, ws.acceleration (each link's
+/// joint frame; rad/s, rad/s², m/s², gravity included as the base's −g where wanted) the force
+/// and moment (N, N·m, about the joint frame's origin) the parent applies to each body (ws.force,
+/// ws.moment, in that body's joint frame) and the joint torques (Siciliano et al., Robotics, 2009,
+/// eqs. 7.110–7.112, then τ_q = Aᵀ τ_θ). Result in ws.tau (N, N·m). O(n), allocation-free.
+const Eigen::VectorXd& backwardPass(const model::RobotModel& model, model::Workspace& ws);
+
 /// The forward (velocity and acceleration) pass of RNEA: kinematics::linkVelocitiesAndAccelerations
 /// under its former name, kept so that existing callers compile.
 inline void forwardPass(const model::RobotModel& model, model::Workspace& ws, bool with_gravity) {
