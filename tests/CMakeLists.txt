@@ -28,10 +28,11 @@ foreach(dir ${test_dirs})
         target_link_libraries(test_${name} PRIVATE taskframe_symbolic)  # GiNaC
       endif()
       add_dependencies(test_${name} taskframe)
-      # [converged-plant] cases run Bullet at thousands of solver iterations: Release only (the
-      # same code runs under the sanitizers at the examples' own iterations).
+      # [release-only] cases run Bullet for long (5 s and more in Release, ten times that under
+      # the sanitizers, e.g. thousands of solver iterations): Release only. The code they
+      # exercise runs under the sanitizers in the shorter cases.
       if(TASKFRAME_SANITIZE)
-        set(test_spec TEST_SPEC "~[converged-plant]")
+        set(test_spec TEST_SPEC "~[release-only]")
       else()
         set(test_spec "")
       endif()

@@ -66,7 +66,7 @@ TEST_CASE(
   CHECK(coarse.max_off_diagonal > 3 * converged.max_off_diagonal);
 }
 
-TEST_CASE("crank: the coupling matrix is within 5 % on a converged plant", "[converged-plant]") {
+TEST_CASE("crank: the coupling matrix is within 5 % on a converged plant", "[release-only]") {
   // tasks/turn_crank.yaml: the closed chain (arm, weld, handle, hinge) converges slowly under
   // projected Gauss–Seidel. Measured, 0.6 s after the start, observed 0.4 s: the largest entry
   // (m_y after the f_z step) 122 % at 100 iterations, 56 % at 300, 15 % at 1000, 1.5 % at 3000;

@@ -96,7 +96,8 @@ TEST_CASE("the acceleration bound takes the velocity interface's m_y coupling do
   CHECK(bounded.v_x_response >= 0.9 * 0.01);
 }
 
-TEST_CASE("with a period-mean sensor the velocity interface's coupling matrix is within 5 %") {
+TEST_CASE("with a period-mean sensor the velocity interface's coupling matrix is within 5 %",
+          "[release-only]") {
   // tasks/cylinder_coupling_velocity.yaml as shipped, and the same file with the sensor read at
   // the tick's instant.
   const std::string file = sourceFile("tasks/cylinder_coupling_velocity.yaml");
