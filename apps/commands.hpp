@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "json.hpp"
@@ -30,12 +31,24 @@ struct RunOptions {
 
 /// Where a run writes: the --out folder, or out/<name>/; created.
 std::filesystem::path outputDir(const RunOptions& options, const std::string& name);
-/// Writes DIR/summary.json and, with --json, prints it on stdout.
+/// Writes DIR/summary.json and, with --json, prints it on stdout (runWithReport's, for every
+/// kind).
 void writeSummary(const RunOptions& options, const std::filesystem::path& dir, const Json& summary);
 
-/// A task kind's runner: reads the task from `reader` (its root has `kind:`), runs it, prints,
-/// writes the log and summary, and returns an ExitCode.
-using Runner = int (*)(const yaml::Reader& reader, const RunOptions& options);
+/// How a run of any task kind ended, as its runner returns it: the one record that
+/// `taskframe run` writes, prints and reports from (runWithReport, apps/report.hpp).
+struct RunRecord {
+  std::filesystem::path dir;    ///< the folder the run wrote its files to; empty: none
+  std::optional<Json> summary;  ///< written as DIR/summary.json, printed with --json
+  ExitCode code = kExitOk;
+  /// Why `code` is not kExitOk, one or more lines printed on stderr as they are, whatever
+  /// --quiet or --json say ("run failed: …", "run finished, but …"); empty when it is.
+  std::string reason;
+};
+
+/// A task kind's runner: reads the task from `reader` (its root has `kind:`), runs it, writes
+/// its log and prints its tables (not with --quiet or --json), and returns the record.
+using Runner = RunRecord (*)(const yaml::Reader& reader, const RunOptions& options);
 /// A task kind's checker for `taskframe check`: validates and prints what it derived.
 using Checker = int (*)(const yaml::Reader& reader);
 /// A task kind's reader alone: throws yaml::SpecError where the file is invalid, prints nothing.

@@ -35,10 +35,12 @@ std::filesystem::path writeReport(const std::filesystem::path& dir,
 /// `taskframe report DIR`: rebuilds DIR/report.html and prints its path.
 int reportCommand(const std::filesystem::path& dir);
 
-/// For `taskframe run`: calls the kind's runner, then (unless --no-report) writes the report of
-/// the run folder when the run wrote files there, and prints `report: PATH` unless --json or
-/// --quiet. Also after a runner that throws (exit 3). A failure to write the report is a warning
-/// on stderr, never a change of the run's exit code.
+/// For `taskframe run`: calls the kind's runner and, from the RunRecord it returns, writes
+/// DIR/summary.json (printed with --json), prints the reason for a non-zero exit code on stderr,
+/// and (unless --no-report) writes the report of DIR and prints `report: PATH` unless --json or
+/// --quiet. A runner that throws wrote nothing the report could trust: none is written (the
+/// command line prints the error, exit 3). A failure to write the report is a warning on
+/// stderr, never a change of the run's exit code. Returns the record's code.
 int runWithReport(const yaml::Reader& reader, const RunOptions& options, Runner run);
 
 }  // namespace taskframe::app

@@ -206,55 +206,21 @@ int reportCommand(const std::filesystem::path& dir) {
   return kExitOk;
 }
 
-namespace {
-
-/// The folder the runner writes to: --out, or out/<name>/ (outputDir's rule).
-std::filesystem::path runDir(const yaml::Reader& reader, const RunOptions& options) {
-  if (!options.out_dir.empty()) return options.out_dir;
-  const YAML::Node name = reader.root().IsMap() ? reader.root()["name"] : YAML::Node();
-  if (!name || !name.IsScalar()) return {};
-  return std::filesystem::path("out") / name.as<std::string>();
-}
-
-/// True when the run wrote one of the report's inputs at or after `start` (so a stale folder
-/// of an earlier run is never reported as this run).
-bool wroteFiles(const std::filesystem::path& dir, std::filesystem::file_time_type start) {
-  for (const char* name : {"summary.json", "log.csv", "replay.json"}) {
-    std::error_code error;
-    const auto time = std::filesystem::last_write_time(dir / name, error);
-    if (!error && time >= start) return true;
+int runWithReport(const yaml::Reader& reader, const RunOptions& options, Runner run) {
+  // A yaml::SpecError (bad input: nothing ran) or another exception propagates to exitCodeOf.
+  const RunRecord record = run(reader, options);
+  if (record.summary) writeSummary(options, record.dir, *record.summary);
+  if (!record.reason.empty()) {
+    std::cerr << record.reason << (record.reason.back() == '\n' ? "" : "\n");
   }
-  return false;
-}
-
-void reportAfterRun(const std::filesystem::path& dir, std::filesystem::file_time_type start,
-                    int exit_code, const RunOptions& options) {
-  if (options.no_report || dir.empty() || !wroteFiles(dir, start)) return;
+  if (options.no_report || record.dir.empty()) return record.code;
   try {
-    const std::filesystem::path file = writeReport(dir, exit_code);
+    const std::filesystem::path file = writeReport(record.dir, record.code);
     if (!options.json && !options.quiet) std::cout << "report: " << file.string() << "\n";
   } catch (const std::exception& e) {
     std::cerr << "taskframe: warning: no report: " << e.what() << "\n";
   }
-}
-
-}  // namespace
-
-int runWithReport(const yaml::Reader& reader, const RunOptions& options, Runner run) {
-  const std::filesystem::path dir = runDir(reader, options);
-  // File times have a coarse resolution on some file systems: allow a second.
-  const auto start = std::filesystem::file_time_type::clock::now() - std::chrono::seconds(1);
-  int exit_code = kExitOk;
-  try {
-    exit_code = run(reader, options);
-  } catch (const yaml::SpecError&) {
-    throw;  // bad input: nothing ran
-  } catch (...) {
-    reportAfterRun(dir, start, kExitRunFailed, options);
-    throw;
-  }
-  if (exit_code != kExitBadInput) reportAfterRun(dir, start, exit_code, options);
-  return exit_code;
+  return record.code;
 }
 
 }  // namespace taskframe::app

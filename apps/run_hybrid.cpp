@@ -359,22 +359,24 @@ std::string failedExpectations(const sim::HybridEvaluation& ev) {
 
 }  // namespace
 
-int runHybridTask(const yaml::Reader& reader, const RunOptions& options) {
+RunRecord runHybridTask(const yaml::Reader& reader, const RunOptions& options) {
   const task::HybridTask task = task::readHybridTask(reader);
-  const std::filesystem::path dir = outputDir(options, task.name);
+  RunRecord record;
+  record.dir = outputDir(options, task.name);
   sim::ReplayRecorder replay;
   sim::HybridRunResult run = sim::runHybrid(task, {}, &replay);
   if (run.refusal) throw *run.refusal;
-  run.log.write((dir / "log.csv").string(), run.phase_column, run.phase_names);
-  replay.write(dir / "replay.json");
+  run.log.write((record.dir / "log.csv").string(), run.phase_column, run.phase_names);
+  replay.write(record.dir / "replay.json");
   const sim::HybridEvaluation ev = sim::evaluateHybrid(task, run);
   std::optional<sim::CouplingMatrix> coupling;
   if (task.coupling && !run.diverged) {
     try {
       coupling = sim::measureCoupling(task, *task.coupling, {}, run);
     } catch (const std::runtime_error& e) {
-      std::cerr << "run failed: " << e.what() << "\n";
-      return kExitRunFailed;
+      record.code = kExitRunFailed;
+      record.reason = std::string("run failed: ") + e.what();
+      return record;
     }
   }
   const bool ok = !run.diverged && run.completed && !run.contact_lost && run.fault_stop.empty() &&
@@ -383,25 +385,23 @@ int runHybridTask(const yaml::Reader& reader, const RunOptions& options) {
     printHybridTable(task, run, ev);
     if (coupling) printCoupling(task, *coupling);
   }
-  writeSummary(options, dir, hybridSummary(task, run, ev, coupling, ok));
+  record.summary = hybridSummary(task, run, ev, coupling, ok);
   if (run.diverged) {
-    std::cerr << "run failed: " << run.failure << "\n";
-    return kExitRunFailed;
+    record.code = kExitRunFailed;
+    record.reason = "run failed: " + run.failure;
+  } else if (run.collision_link >= 0) {
+    record.code = kExitExpectationFailed;
+    record.reason = "run stopped: " + run.failure;
+  } else if (!ok) {
+    record.code = kExitExpectationFailed;
+    record.reason =
+        "run finished, but " +
+        (!run.fault_stop.empty()      ? "the task could not finish: " + run.fault_stop
+         : run.contact_lost           ? std::string("the contact was lost")
+         : coupling && !coupling->met ? std::string("the coupling matrix is off its bound")
+                                      : failedExpectations(ev));
   }
-  if (run.collision_link >= 0) {
-    std::cerr << "run stopped: " << run.failure << "\n";
-    return kExitExpectationFailed;
-  }
-  if (!ok) {
-    std::cerr << "run finished, but "
-              << (!run.fault_stop.empty()      ? "the task could not finish: " + run.fault_stop
-                  : run.contact_lost           ? std::string("the contact was lost")
-                  : coupling && !coupling->met ? "the coupling matrix is off its bound"
-                                               : failedExpectations(ev))
-              << "\n";
-    return kExitExpectationFailed;
-  }
-  return kExitOk;
+  return record;
 }
 
 }  // namespace taskframe::app

@@ -98,23 +98,17 @@ void writeLog(const std::filesystem::path& file, const std::vector<std::string>&
   }
 }
 
-/// kExitExpectationFailed, with the crossing on stderr, when the run crossed a joint limit.
-int limitsExitCode(const KinematicTask& task, const redundancy::KinematicRun& run) {
-  if (!run.limits.crossed()) return kExitOk;
-  std::cerr << "run finished, but " << crossingText(task.robot, run.limits)
-            << ": the commanded motion leaves the robot's joint limits\n";
-  return kExitExpectationFailed;
-}
-
-int runKinematicTask(const yaml::Reader& reader, const RunOptions& options) {
+RunRecord runKinematicTask(const yaml::Reader& reader, const RunOptions& options) {
   const KinematicTask task = redundancy::readKinematicTask(reader);
   const redundancy::KinematicRun run = redundancy::runKinematic(task);
+  RunRecord record;
   if (!run.finite) {
-    std::cerr << "taskframe: error: the kinematic run diverged (q or qdot not finite)\n";
-    return kExitRunFailed;
+    record.code = kExitRunFailed;
+    record.reason = "run failed: the kinematic run diverged (q or qdot not finite)";
+    return record;
   }
   const redundancy::StackAnalysis analysis = redundancy::analyzeStack(task);
-  const std::filesystem::path dir = outputDir(options, task.name);
+  const std::filesystem::path dir = record.dir = outputDir(options, task.name);
   writeLog(dir / "log.csv", run.columns, run.rows);
   std::vector<std::vector<double>> scan;
   for (const auto& s : analysis.samples) {
@@ -161,9 +155,13 @@ int runKinematicTask(const yaml::Reader& reader, const RunOptions& options) {
   }
   summary["analysis_duration"] = task.analysis.duration;
   summary["joint_limits"] = jointLimitsJson(task.robot, run.limits);
-  writeSummary(options, dir, summary);
-  const int code = limitsExitCode(task, run);
-  if (options.json || options.quiet) return code;
+  record.summary = summary;
+  if (run.limits.crossed()) {
+    record.code = kExitExpectationFailed;
+    record.reason = "run finished, but " + crossingText(task.robot, run.limits) +
+                    ": the commanded motion leaves the robot's joint limits";
+  }
+  if (options.json || options.quiet) return record;
 
   std::ostream& out = std::cout;
   out << "kinematic task '" << task.name << "'\n";
@@ -211,7 +209,7 @@ int runKinematicTask(const yaml::Reader& reader, const RunOptions& options) {
   }
   out << "\nwrote " << (dir / "log.csv").string() << ", " << (dir / "analysis.csv").string() << ", "
       << (dir / "summary.json").string() << "\n";
-  return code;
+  return record;
 }
 
 int checkKinematicTask(const yaml::Reader& reader) {
@@ -223,7 +221,7 @@ int checkKinematicTask(const yaml::Reader& reader) {
 
 }  // namespace
 
-int runKinematic(const yaml::Reader& reader, const RunOptions& options) {
+RunRecord runKinematic(const yaml::Reader& reader, const RunOptions& options) {
   return runKinematicTask(reader, options);
 }
 int checkKinematic(const yaml::Reader& reader) { return checkKinematicTask(reader); }

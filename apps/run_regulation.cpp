@@ -122,11 +122,12 @@ void writeLog(const std::filesystem::path& dir, const RegulationTask& task,
 
 }  // namespace
 
-int runRegulation(const yaml::Reader& reader, const RunOptions& options) {
+RunRecord runRegulation(const yaml::Reader& reader, const RunOptions& options) {
   const RegulationTask task = control::readRegulationTask(reader);
   std::vector<RegulationOutcome> outcomes;
   for (const auto& spec : task.laws) outcomes.push_back(sim::runRegulationLaw(task, spec));
-  const std::filesystem::path dir = outputDir(options, task.name);
+  RunRecord record;
+  const std::filesystem::path dir = record.dir = outputDir(options, task.name);
   writeLog(dir, task, outcomes);
 
   bool failed_run = false, expectations_ok = true;
@@ -239,16 +240,16 @@ int runRegulation(const yaml::Reader& reader, const RunOptions& options) {
     std::cout << report.str() << "\nwrote " << (dir / "log.csv").string() << " and "
               << (dir / "summary.json").string() << "\n";
   }
-  writeSummary(options, dir, summary);
-  // Why the exit code is not 0, on stderr whatever --quiet or --json say (as the hybrid runner).
+  record.summary = summary;
   if (failed_run) {
-    std::cerr << "run failed:\n" << why.str();
+    record.code = kExitRunFailed;
+    record.reason = "run failed:\n" + why.str();
   } else if (!expectations_ok) {
-    std::cerr << "run finished, but an expectation of " << task.robot.name << " failed:\n"
-              << why.str();
+    record.code = kExitExpectationFailed;
+    record.reason =
+        "run finished, but an expectation of " + task.robot.name + " failed:\n" + why.str();
   }
-  if (failed_run) return kExitRunFailed;
-  return expectations_ok ? kExitOk : kExitExpectationFailed;
+  return record;
 }
 
 int checkRegulation(const yaml::Reader& reader) {

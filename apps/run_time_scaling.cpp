@@ -214,10 +214,39 @@ void printReport(const TimeScalingTask& task, const UniformScalingResult& unifor
 
 }  // namespace
 
-int runTimeScaling(const yaml::Reader& reader, const RunOptions& options) {
+/// The exit code and its reason: the first of the scaled motion's failures.
+void judge(const yaml::Reader& reader, const TimeScalingTask& task,
+           const UniformScalingResult& uniform, const model::JointLimitReport& limits,
+           const TimeOptimal* topp, RunRecord& record) {
+  std::ostringstream why;
+  why << reader.path().string() << ": ";
+  record.code = kExitExpectationFailed;
+  if (!uniform.feasible) {
+    why << "infeasible: gravity alone exceeds the bound of joint " << uniform.limiting_joint + 1
+        << "; no time scaling helps";
+  } else if (limits.crossed()) {
+    why << "the uniformly scaled motion " << crossingText(task.robot, limits);
+  } else if (topp && !topp->result.feasible) {
+    record.code = kExitRunFailed;
+    why << "time-optimal retiming failed: " << topp->result.reason;
+  } else if (topp && topp->check.max_speed_ratio > 1 + 1e-6) {
+    why << "the retimed trajectory moves joint " << topp->check.speed_joint + 1 << " at "
+        << topp->check.max_speed_ratio << " times its velocity limit (> 1 + 1e-6)";
+  } else if (topp && topp->check.max_violation > 1e-6) {
+    why << "the retimed trajectory exceeds a bound by " << topp->check.max_violation
+        << " (relative) > 1e-6";
+  } else {
+    record.code = kExitOk;
+    return;
+  }
+  record.reason = why.str();
+}
+
+RunRecord runTimeScaling(const yaml::Reader& reader, const RunOptions& options) {
   const TimeScalingTask task = timing::readTimeScalingTask(reader);
   model::Workspace ws(task.robot);
-  const std::filesystem::path dir = outputDir(options, task.name);
+  RunRecord record;
+  const std::filesystem::path dir = record.dir = outputDir(options, task.name);
 
   UniformScalingResult uniform;
   timing::TrajectorySamples samples;
@@ -296,35 +325,9 @@ int runTimeScaling(const yaml::Reader& reader, const RunOptions& options) {
     summary["time_optimal"] = optimal;
   }
   if (!options.quiet && !options.json) printReport(task, uniform, topp.get(), limits);
-  writeSummary(options, dir, summary);
-
-  if (!uniform.feasible) {
-    std::cerr << reader.path().string() << ": infeasible: gravity alone exceeds the bound of joint "
-              << uniform.limiting_joint + 1 << "; no time scaling helps\n";
-    return kExitExpectationFailed;
-  }
-  if (limits.crossed()) {
-    std::cerr << reader.path().string() << ": the uniformly scaled motion "
-              << crossingText(task.robot, limits) << "\n";
-    return kExitExpectationFailed;
-  }
-  if (topp && !topp->result.feasible) {
-    std::cerr << reader.path().string() << ": time-optimal retiming failed: " << topp->result.reason
-              << "\n";
-    return kExitRunFailed;
-  }
-  if (topp && topp->check.max_speed_ratio > 1 + 1e-6) {
-    std::cerr << reader.path().string() << ": the retimed trajectory moves joint "
-              << topp->check.speed_joint + 1 << " at " << topp->check.max_speed_ratio
-              << " times its velocity limit (> 1 + 1e-6)\n";
-    return kExitExpectationFailed;
-  }
-  if (topp && topp->check.max_violation > 1e-6) {
-    std::cerr << reader.path().string() << ": the retimed trajectory exceeds a bound by "
-              << topp->check.max_violation << " (relative) > 1e-6\n";
-    return kExitExpectationFailed;
-  }
-  return kExitOk;
+  record.summary = summary;
+  judge(reader, task, uniform, limits, topp.get(), record);
+  return record;
 }
 
 int checkTimeScaling(const yaml::Reader& reader) {

@@ -433,7 +433,7 @@ int checkCampaign(const yaml::Reader& reader) {
   return kExitOk;
 }
 
-int runCampaignFile(const yaml::Reader& reader, const RunOptions&) {
+RunRecord runCampaignFile(const yaml::Reader& reader, const RunOptions&) {
   reader.fail(reader.root()["kind"], "a campaign runs with `taskframe sweep " +
                                          reader.path().string() + "`, not `taskframe run`");
 }

@@ -14,19 +14,22 @@
 
 namespace taskframe::app {
 
-int checkHybrid(const yaml::Reader& reader);                               // check_hybrid.cpp
-int runHybridTask(const yaml::Reader& reader, const RunOptions& options);  // run_hybrid.cpp
+int checkHybrid(const yaml::Reader& reader);                                     // check_hybrid.cpp
+RunRecord runHybridTask(const yaml::Reader& reader, const RunOptions& options);  // run_hybrid.cpp
 
-int runKinematic(const yaml::Reader& reader, const RunOptions& options);  // run_kinematic.cpp
+RunRecord runKinematic(const yaml::Reader& reader, const RunOptions& options);  // run_kinematic.cpp
 int checkKinematic(const yaml::Reader& reader);
 
-int runTimeScaling(const yaml::Reader& reader, const RunOptions& options);  // run_time_scaling.cpp
+RunRecord runTimeScaling(const yaml::Reader& reader,
+                         const RunOptions& options);  // run_time_scaling.cpp
 int checkTimeScaling(const yaml::Reader& reader);
 
-int runRegulation(const yaml::Reader& reader, const RunOptions& options);  // run_regulation.cpp
+RunRecord runRegulation(const yaml::Reader& reader,
+                        const RunOptions& options);  // run_regulation.cpp
 int checkRegulation(const yaml::Reader& reader);
 
-int runCampaignFile(const yaml::Reader& reader, const RunOptions& options);  // sweep_command.cpp
+RunRecord runCampaignFile(const yaml::Reader& reader,
+                          const RunOptions& options);  // sweep_command.cpp
 int checkCampaign(const yaml::Reader& reader);
 void validateCampaign(const yaml::Reader& reader);
 

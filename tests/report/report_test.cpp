@@ -260,3 +260,48 @@ TEST_CASE("run writes the report and prints its path, with --no-report and --jso
   CHECK(YAML::Load(json.out).IsMap());  // stdout is the summary alone
   CHECK(fs::exists(dir / "report.html"));
 }
+
+TEST_CASE(
+    "every kind's run record: the reason on stderr, the summary and the report of the folder") {
+  // One failing run per kind, under --quiet: its one reason is all the command prints, and the
+  // summary and the report (with the exit code) come from the same record, whatever the kind.
+  const fs::path tasks = fs::path(TASKFRAME_SOURCE_DIR) / "tasks";
+  struct Case {
+    const char* file;
+    const char* from;
+    const char* to;
+    const char* reason;  // how stderr starts
+  };
+  const Case cases[] = {
+      // Stopped in the approach (a short run): the slide's expectations have no sample.
+      {"cylinder_slide.yaml", "duration: 14.0}", "duration: 1.0}",
+       "run finished, but an expectation failed: f_z: no sample in its window"},
+      {"exam_time_scaling.yaml", "tau_max: [100, 20]", "tau_max: [1, 1]", ""},
+      {"exam_regulation.yaml", "final_error: 1.0e-4", "final_error: 1.0e-30",
+       "run finished, but an expectation of"},
+  };
+  for (const Case& c : cases) {
+    std::string text = readText(tasks / c.file);
+    const std::size_t at = text.find(c.from);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, std::string(c.from).size(), c.to);
+    const std::size_t robot = text.find("robot: robots/");
+    REQUIRE(robot != std::string::npos);
+    text.replace(robot, std::string("robot: ").size(), "robot: " + tasks.string() + "/");
+    const fs::path dir = scratchDir(std::string("record-") + c.file);
+    const fs::path file = dir / c.file;
+    std::ofstream(file) << text;
+    const fs::path out = dir / "out";
+    const Cli cli = runCli("run \"" + file.string() + "\" --out \"" + out.string() + "\" --quiet");
+    INFO(c.file << ": " << cli.out);
+    CHECK(cli.code == 1);
+    // The reason alone, one line or more, ending in a newline (stdout is empty with --quiet).
+    const std::string reason =
+        *c.reason ? std::string(c.reason) : file.string() + ": infeasible: gravity alone";
+    CHECK(cli.out.rfind(reason, 0) == 0);
+    CHECK(cli.out.back() == '\n');
+    CHECK(YAML::LoadFile((out / "summary.json").string()).IsMap());
+    const std::string page = readText(out / "report.html");
+    CHECK(YAML::Load(dataBlock(page, "tf-meta"))["exit_code"].as<int>() == 1);
+  }
+}
