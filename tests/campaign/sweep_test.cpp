@@ -186,9 +186,8 @@ TEST_CASE("A failing sample and a sample invalid once substituted are recorded, 
 TEST_CASE("Interrupted with Ctrl-C, a sweep stops cleanly and a second one resumes") {
   const fs::path dir = scratch("resume");
   const fs::path file =
-      campaignFile(dir, "rail_circle.yaml",
-                   "design: grid\nvary:\n  feedback_gain: {values: [0, 1, 2, 3, 4, 5]}\n"
-                   "  sim.duration: {values: [3]}\n");
+      campaignFile(dir, "exam_regulation.yaml",
+                   "design: grid\nvary:\n  goal.q.0: {values: [0.8, 0.9, 1.0, 1.1, 1.2, 1.3]}\n");
   const fs::path out = dir / "out";
   const pid_t pid = fork();
   if (pid == 0) {
