@@ -44,90 +44,6 @@ double cpuMicroseconds() {
   return ts.tv_sec * 1e6 + ts.tv_nsec * 1e-3;
 }
 
-/// A rotation whose z is `z` and whose x is `x` made perpendicular to it (world, unit).
-Eigen::Matrix3d frameFromZX(const Eigen::Vector3d& z, const Eigen::Vector3d& x) {
-  Eigen::Matrix3d R;
-  R.col(2) = z.normalized();
-  R.col(0) = (x - x.dot(R.col(2)) * R.col(2)).normalized();
-  R.col(1) = R.col(2).cross(R.col(0));
-  return R;
-}
-
-/// Where the payload's base frame (base centre, payload axes) starts, world. Plane: `clearance`
-/// above the path start (or the origin), x along the path's initial tangent. Hole: `clearance`
-/// above the mouth, `misalignment` off the axis along the task's x and y. Crank: the handle's
-/// base on the crank arm, `radius` from the axle along the task's x.
-Eigen::Isometry3d startPose(const task::HybridTask& task, double clearance) {
-  const task::SceneSettings& scene = task.settings.scene;
-  const Eigen::Vector3d x_task = task.task_frame.R_world_task.col(0);
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  if (scene.hole) {
-    const task::SceneSettings::Hole& h = *scene.hole;
-    T.linear() = frameFromZX(h.axis, x_task);
-    T.translation() =
-        h.center + T.linear() * Eigen::Vector3d(h.misalignment.x(), h.misalignment.y(), clearance);
-  } else if (scene.crank) {
-    const task::SceneSettings::Crank& c = *scene.crank;
-    T.linear() = frameFromZX(c.axis, x_task);
-    T.translation() = c.center + c.radius * T.linear().col(0);
-  } else {
-    Eigen::Vector2d xy = Eigen::Vector2d::Zero(), tangent = Eigen::Vector2d::UnitX();
-    if (task.path) {
-      const task::PathPoint p0 = task.path->at(0.0);
-      xy = p0.position;
-      tangent = p0.tangent;
-    }
-    // In the plane frame P: x along the tangent, z the normal, `clearance` above (x, y).
-    const Eigen::Isometry3d T_world_plane = scene.plane.pose();
-    const Eigen::Matrix3d& R_wp = T_world_plane.linear();
-    T.linear() = frameFromZX(R_wp.col(2), R_wp.col(0) * tangent.x() + R_wp.col(1) * tangent.y());
-    T.translation() = T_world_plane * Eigen::Vector3d(xy.x(), xy.y(), clearance);
-  }
-  return T;
-}
-
-/// The scene's environment from the task: a hole, a crank, or (neither) the plane.
-void addEnvironment(const task::HybridTask& task, CylinderSceneOptions& options) {
-  const task::SceneSettings& scene = task.settings.scene;
-  options.plane = !scene.hole && !scene.crank;
-  if (scene.hole) {
-    CylinderSceneOptions::Hole h;
-    h.T_world_hole.linear() = frameFromZX(scene.hole->axis, task.task_frame.R_world_task.col(0));
-    h.T_world_hole.translation() = scene.hole->center;
-    h.radius = scene.hole->radius;
-    h.depth = scene.hole->depth;
-    h.chamfer = scene.hole->chamfer;
-    options.hole = h;
-  }
-  if (scene.crank) {
-    options.crank = CylinderSceneOptions::Crank{scene.crank->center, scene.crank->axis,
-                                                scene.crank->friction_torque};
-  }
-}
-
-/// Draws the hole (a dark cylinder of the hole's radius and depth, below its mouth) or the crank
-/// arm (a segment from the handle's base to the axle, in the payload frame). Returns the body's
-/// index, or −1.
-int addEnvironmentReplay(ReplayRecorder& replay, const CylinderSceneOptions& options,
-                         const Eigen::Isometry3d& T_world_payload_start,
-                         const Eigen::Vector3d& p_payload_base) {
-  if (options.hole) {
-    ReplayBody hole;
-    hole.name = "hole";
-    hole.shape = ReplayShape::kCylinder;
-    hole.size =
-        Eigen::Vector3d(options.hole->radius + options.hole->chamfer, options.hole->depth, 0);
-    hole.T_body_shape.translation() = Eigen::Vector3d(0, 0, -0.5 * options.hole->depth);
-    hole.color = "#333333";
-    return replay.addBody(hole);
-  }
-  if (options.crank) {
-    const Eigen::Vector3d p_payload_axle = T_world_payload_start.inverse() * options.crank->center;
-    return replay.addSegment("crank arm", 0.008, p_payload_base, p_payload_axle, "#8a5a2b");
-  }
-  return -1;
-}
-
 /// Joint seeds for the start pose: the caller's, or for a six-joint arm a tool-down pose (for a
 /// seven-joint one the joints' mid-range) and the same with the base turned half a turn (the
 /// other shoulder side), turned with the base's yaw.
@@ -510,8 +426,6 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
     cyl.shape = scene_options.sphere ? ReplayShape::kSphere : ReplayShape::kCylinder;
     cyl.size = Eigen::Vector3d(payload_spec.radius, payload_spec.height, 0);
     replay->addBody(cyl);
-    if (scene_options.plane)
-      replay->setPlane(T_world_plane.translation(), T_world_plane.linear().col(2));
     if (path) {
       std::vector<Eigen::Vector3d> pts;
       const int k = std::max(2, static_cast<int>(path->length() / 0.005));
@@ -525,8 +439,7 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   }
   const int payload_replay = replay ? static_cast<int>(replay->bodyCount()) - 1 : -1;
   const int environment_replay =
-      replay ? addEnvironmentReplay(*replay, scene_options, T_world_payload_start, p_payload_base)
-             : -1;
+      replay ? scene.environment().draw(*replay, T_world_payload_start, p_payload_base) : -1;
   model::Workspace replay_ws(arm_world);
 
   Eigen::VectorXd q(n), qd(n), tau(n);

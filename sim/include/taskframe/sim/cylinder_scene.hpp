@@ -3,7 +3,7 @@
 /// separate rigid body welded to the robot's flange with a btMultiBodyFixedConstraint, whose
 /// impulses are an exact wrist force/torque sensor (docs/bullet-notes.md, "Force/torque
 /// sensing"); the flange–payload pair is filtered out of the collision pipeline with group/mask
-/// bits. The environment is one of:
+/// bits. The environment, one class per contact model (sim/environment.hpp), is one of:
 /// - a plane (the exam's Exercise 3; friction from the task): the payload collides through a ring
 ///   of small spheres at its base rim (the notes' measured quiet option: persistent points), so the
 ///   base touches the plane on a regular polygon whose centre of pressure is meaningful;
@@ -21,14 +21,13 @@
 #include <vector>
 
 #include "taskframe/sim/contact_wrench.hpp"
+#include "taskframe/sim/environment.hpp"
 #include "taskframe/sim/robot_body.hpp"
 #include "taskframe/sim/world.hpp"
 
 class btRigidBody;
 class btMultiBodyFixedConstraint;
 class btCompoundShape;
-class btHingeConstraint;
-struct btJointFeedback;
 
 namespace taskframe::sim {
 
@@ -114,6 +113,8 @@ class CylinderScene {
   void addObstacle(const Eigen::Vector3d& center, const Eigen::Vector3d& size);
 
   const CylinderSceneOptions& options() const { return options_; }
+  /// The contact model's environment (its ground truth, its drawing in the replay).
+  const Environment& environment() const { return *environment_; }
   btRigidBody* payloadBody() { return payload_; }
 
  private:
@@ -121,17 +122,12 @@ class CylinderScene {
   RobotBody& robot_;
   CylinderSceneOptions options_;
   double plane_height_;
-  btRigidBody* plane_ = nullptr;
+  std::unique_ptr<Environment> environment_;  // the contact model's bodies and ground truth
   btRigidBody* payload_ = nullptr;
-  btRigidBody* hole_ = nullptr;
-  std::unique_ptr<btHingeConstraint> hinge_;
-  std::unique_ptr<btJointFeedback> hinge_feedback_;
   std::unique_ptr<btMultiBodyFixedConstraint> weld_;
   bool released_ = false;
   std::vector<btRigidBody*> obstacles_;
   Eigen::Isometry3d T_lastcom_tool_;
-
-  ContactWrench hingeReaction(const Eigen::Vector3d& p_world_o) const;
 };
 
 }  // namespace taskframe::sim
