@@ -233,9 +233,9 @@ TEST_CASE("synthetic runs for the browser test") {
 }
 
 TEST_CASE("run writes the report and prints its path, with --no-report and --json") {
-  // A real runner (kind: kinematic, the exam's Exercise 2 task): the report comes from
-  // runCommand, whatever the kind.
-  const fs::path task = fs::path(TASKFRAME_SOURCE_DIR) / "tasks/rail_circle.yaml";
+  // A real runner (kind: regulation, the exam's Exercise 5 task, the quickest kind with a log
+  // under the sanitizers): the report comes from runCommand, whatever the kind.
+  const fs::path task = fs::path(TASKFRAME_SOURCE_DIR) / "tasks/exam_regulation.yaml";
   const fs::path dir = scratchDir("run");
   const Cli plain = runCli("run \"" + task.string() + "\" --out \"" + dir.string() + "\"");
   INFO(plain.out);
