@@ -15,7 +15,7 @@ Workspace::Workspace(const RobotModel& model)
       acceleration(model.dof(), Eigen::Vector3d::Zero()),
       force(model.dof(), Eigen::Vector3d::Zero()),
       moment(model.dof(), Eigen::Vector3d::Zero()),
-      axis_world(model.dof(), Eigen::Vector3d::Zero()),
+      subspace_world(model.dof(), Eigen::Matrix<double, 6, 1>::Zero()),
       tau(Eigen::VectorXd::Zero(model.dof())),
       qdd(Eigen::VectorXd::Zero(model.dof())),
       M(Eigen::MatrixXd::Zero(model.dof(), model.dof())),

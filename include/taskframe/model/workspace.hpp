@@ -25,13 +25,14 @@ struct Workspace {
   std::vector<Eigen::Vector3d> omega, omega_dot, velocity, acceleration;
   // Per body, RNEA backward pass: force and moment (about the origin) from the parent.
   std::vector<Eigen::Vector3d> force, moment;
-  // Per body, CRBA: the joint axis in world coordinates.
-  std::vector<Eigen::Vector3d> axis_world;
+  // Per body, CRBA: the joint's motion subspace in world coordinates, the twist [v_O; ω] of unit
+  // joint rate with v_O the velocity of the point at the world origin (dynamics/crba.cpp).
+  std::vector<Eigen::Matrix<double, 6, 1>> subspace_world;
 
   Eigen::VectorXd tau;        ///< result of dynamics::rnea / gravity / coriolis, q-coordinates
   Eigen::VectorXd qdd;        ///< result of dynamics::forwardDynamics
   Eigen::MatrixXd M;          ///< result of dynamics::crba, q-coordinates
-  Eigen::MatrixXd M_theta;    ///< inertia matrix in θ-coordinates
+  Eigen::MatrixXd M_theta;    ///< inertia matrix in θ-coordinates (unused when θ = q: M holds it)
   Eigen::MatrixXd M_scratch;  ///< n×n scratch for M_q = Aᵀ M_θ A
   Eigen::MatrixXd jacobian;   ///< 6×n, result of the kinematics::…Jacobian functions
   Eigen::LLT<Eigen::MatrixXd> llt;
