@@ -212,8 +212,6 @@ void printReport(const TimeScalingTask& task, const UniformScalingResult& unifor
   }
 }
 
-}  // namespace
-
 /// The exit code and its reason: the first of the scaled motion's failures.
 void judge(const yaml::Reader& reader, const TimeScalingTask& task,
            const UniformScalingResult& uniform, const model::JointLimitReport& limits,
@@ -241,6 +239,8 @@ void judge(const yaml::Reader& reader, const TimeScalingTask& task,
   }
   record.reason = why.str();
 }
+
+}  // namespace
 
 RunRecord runTimeScaling(const yaml::Reader& reader, const RunOptions& options) {
   const TimeScalingTask task = timing::readTimeScalingTask(reader);

@@ -339,7 +339,6 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   // controller's assumption about its contact (the slip check lets the contact's own sinking be).
   if (settings.scene.plane.stiffness)
     monitor_options.contact.normal_stiffness = *settings.scene.plane.stiffness;
-  monitor_options.contact.period = controlPeriod(task);
   monitor_options.contact.period_steps =
       std::max(1, static_cast<int>(std::lround(controlPeriod(task) / dt)));
   // A simulated plant waits for its controller: no deadline unless the caller sets one (a step

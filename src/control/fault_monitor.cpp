@@ -62,8 +62,9 @@ const Vector6d& SensorMonitor::check(const Vector6d& reading, bool range) {
 
 // --- ContactMonitor -------------------------------------------------------------------------
 
-ContactMonitor::ContactMonitor(const ContactMonitorOptions& options)
+ContactMonitor::ContactMonitor(const ContactMonitorOptions& options, double dt)
     : options_(options),
+      period_(std::max(1, options.period_steps) * dt),
       f_z_history_(static_cast<std::size_t>(std::max(1, options.period_steps)) + 1, 0.0) {}
 
 double ContactMonitor::normalForceRate(double f_z) {
@@ -72,7 +73,7 @@ double ContactMonitor::normalForceRate(double f_z) {
   ++checks_;
   if (checks_ < n) return 0;
   // The oldest kept estimate is one period old.
-  return (f_z - f_z_history_[checks_ % n]) / options_.period;
+  return (f_z - f_z_history_[checks_ % n]) / period_;
 }
 
 void ContactMonitor::check(const AxisCommand& command, const ControllerState& state) {
@@ -125,7 +126,7 @@ FaultMonitor::FaultMonitor(const FaultMonitorOptions& options, double dt)
     : options_(options),
       dt_(dt),
       sensor_(options.sensor),
-      contact_(options.contact),
+      contact_(options.contact, dt),
       watchdog_(options.watchdog) {}
 
 void FaultMonitor::note(DetectedFault f, bool now, double t) {

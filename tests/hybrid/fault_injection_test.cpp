@@ -305,11 +305,11 @@ TEST_CASE("monitor: a force on a motion axis beyond friction + 3 N for 5 steps i
   control::ControllerState state;
   state.wrench_task[2] = -15;
   state.wrench_task[0] = 0.3 * 15 + 2.9;  // Coulomb friction μ |f_n| and 2.9 N more
-  control::ContactMonitor friction_only(o);
+  control::ContactMonitor friction_only(o, 0.001);
   for (int k = 0; k < 20; ++k) friction_only.check(command, state);
   CHECK_FALSE(friction_only.obstacle());
   state.wrench_task[0] = 0.3 * 15 + 3.1;
-  control::ContactMonitor blocked(o);
+  control::ContactMonitor blocked(o, 0.001);
   for (int k = 0; k < 4; ++k) blocked.check(command, state);
   CHECK_FALSE(blocked.obstacle());
   blocked.check(command, state);
@@ -324,19 +324,18 @@ TEST_CASE(
   // at v_z = ḟ_z / k = −2.5 cm/s (Hooke, z = z₀ + f_z / k), 25 % beyond the slip speed.
   control::ContactMonitorOptions o;
   o.normal_stiffness = 1e4;
-  o.period = 0.001;
-  o.period_steps = 1;
+  const double dt = 0.001;
   control::AxisCommand command;
   command.in_contact = true;
   command.force[2] = true;
   command.wrench_ref[2] = -10;
-  control::ContactMonitor compliant(o), rigid{control::ContactMonitorOptions{}};
-  control::ContactMonitor constant_force(o);
+  control::ContactMonitor compliant(o, dt), rigid(control::ContactMonitorOptions{}, dt);
+  control::ContactMonitor constant_force(o, dt);
   control::ControllerState sinking, stuck;
   const double f_dot = -250, v = f_dot / o.normal_stiffness;
   REQUIRE(std::abs(v) > o.slip_speed);
   for (int k = 0; k < 20; ++k) {
-    sinking.wrench_task[2] = -2 + f_dot * k * o.period;
+    sinking.wrench_task[2] = -2 + f_dot * k * dt;
     sinking.twist_task[2] = v;
     stuck.wrench_task[2] = -8;  // the same motion with the force standing still: the grip moves
     stuck.twist_task[2] = v;

@@ -92,8 +92,8 @@ struct ContactMonitorOptions {
   /// infinity: rigid. A compliant contact moves with its force, v_z = ḟ_z / k (the payload sinks
   /// as it presses harder), which is not a slip.
   double normal_stiffness = std::numeric_limits<double>::infinity();
-  /// s: the controller's period, over which ḟ is differenced; steps of it per check.
-  double period = 0.001;
+  /// Checks per controller period (the monitor checks every physics step; the estimate changes
+  /// once a period): ḟ is differenced over one period.
   int period_steps = 1;
   int steps = 5;  ///< consecutive control steps
 };
@@ -101,7 +101,8 @@ struct ContactMonitorOptions {
 /// Slip and obstacle detection from the controller's own estimates (task frame T).
 class ContactMonitor {
  public:
-  explicit ContactMonitor(const ContactMonitorOptions& options = {});
+  /// `dt`: the time between two checks (s).
+  ContactMonitor(const ContactMonitorOptions& options, double dt);
   /// After a controller step: `command` as given to it, `state` as it left it.
   void check(const AxisCommand& command, const ControllerState& state);
   bool slip() const { return slip_steps_ >= options_.steps; }
@@ -112,6 +113,7 @@ class ContactMonitor {
   double normalForceRate(double f_z);
 
   ContactMonitorOptions options_;
+  double period_;  // s, over which ḟ is differenced
   int slip_steps_ = 0, obstacle_steps_ = 0;
   std::vector<double> f_z_history_;  // the last period_steps + 1 estimates of f_z (N)
   long checks_ = 0;
