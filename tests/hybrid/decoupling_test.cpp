@@ -134,10 +134,7 @@ sim::CouplingMatrix couplingOn(
   task::HybridTask task = onPlant(taskFromFile(couplingTaskFile()), iterations, true);
   task.settings.controller.law = law;
   REQUIRE(task.coupling);
-  const double slide_start = slideStart(sim::runHybrid(task, shortOptions(1.0)));
-  const sim::HybridRunOptions o =
-      shortOptions(slide_start + task.coupling->after + task.coupling->observe);
-  return sim::measureCoupling(task, *task.coupling, o, sim::runHybrid(task, o));
+  return couplingOf(task, *task.coupling, shortOptions(-1), 1.0);
 }
 
 TEST_CASE("the coupling matrix of the artificial axes is diagonal within 5 % (decoupling test 4)") {

@@ -1,6 +1,7 @@
 #pragma once
 // Shared set-up of the hybrid tests: the README's task (tasks/cylinder_slide.yaml) read through
 // the real reader, made short for CI (tare 0.2 s, 2 mm start clearance, a short path), and run.
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -9,6 +10,7 @@
 
 #include "support/allocation_counter.hpp"
 #include "taskframe/control/hybrid_controller.hpp"
+#include "taskframe/sim/hybrid_coupling.hpp"
 #include "taskframe/sim/hybrid_evaluation.hpp"
 #include "taskframe/sim/hybrid_run.hpp"
 #include "taskframe/task/hybrid_task.hpp"
@@ -79,6 +81,23 @@ inline double slideStart(const taskframe::sim::HybridRunResult& run) {
   for (const auto& p : run.phases)
     if (p.name == "slide") return p.start;
   return -1;
+}
+
+/// The coupling matrix of `task` for `request`, as `taskframe run` measures it, on runs cut short:
+/// a first run to `search_until` (s) finds the start of the request's phase, the unstepped run
+/// then ends just after the last observed instant.
+inline taskframe::sim::CouplingMatrix couplingOf(const taskframe::task::HybridTask& task,
+                                                 const taskframe::task::CouplingRequest& request,
+                                                 taskframe::sim::HybridRunOptions options,
+                                                 double search_until) {
+  options.stop_time = search_until;
+  double start = -1;
+  for (const auto& p : taskframe::sim::runHybrid(task, options).phases)
+    if (p.name == request.phase) start = p.start;
+  REQUIRE(start >= 0);
+  options.stop_time = start + request.after + request.observe + 0.05;
+  return taskframe::sim::measureCoupling(task, request, options,
+                                         taskframe::sim::runHybrid(task, options));
 }
 
 /// max |column| − or |column − reference column| − over (t0, t1].

@@ -26,14 +26,8 @@ sim::CouplingMatrix couplingOf(const std::string& name, int iterations, const st
       scene_test::editedTask(name, {{"scene:\n", scene.str()}, {"expect:", coupling.str()}});
   REQUIRE(task.coupling);
   REQUIRE(task.settings.scene.solver_iterations == iterations);
-  sim::HybridRunOptions options = hybrid_test::shortOptions(-1);
-  double start = -1;
-  options.stop_time = 4.0;  // past the contact phase's start
-  for (const auto& p : sim::runHybrid(task, options).phases)
-    if (p.name == phase) start = p.start;
-  REQUIRE(start >= 0);
-  options.stop_time = start + task.coupling->after + task.coupling->observe + 0.05;
-  return sim::measureCoupling(task, *task.coupling, options, sim::runHybrid(task, options));
+  REQUIRE(task.coupling->phase == phase);
+  return hybrid_test::couplingOf(task, *task.coupling, hybrid_test::shortOptions(-1), 4.0);
 }
 
 void show(const sim::CouplingMatrix& m) {

@@ -41,13 +41,9 @@ sim::CouplingMatrix couplingOf(const std::string& file, Edit edit, bool all) {
   }
   REQUIRE(request.step[0]);
   REQUIRE(request.step[4]);
-  sim::HybridRunOptions options;  // as `taskframe run` (the start clearance above the plane)
-  options.stop_time = 4.0;        // past the slide's start, even at a 4 mm/s approach
-  const double t_slide = slideStart(sim::runHybrid(task, options));
-  REQUIRE(t_slide > 0);
-  options.stop_time = t_slide + request.after + request.observe + 0.05;
-  const sim::HybridRunResult unstepped = sim::runHybrid(task, options);
-  return sim::measureCoupling(task, request, options, unstepped);
+  // As `taskframe run` (its start clearance above the plane); the slide starts before 4 s even
+  // at a 4 mm/s approach.
+  return hybrid_test::couplingOf(task, request, {}, 4.0);
 }
 
 /// tasks/cylinder_coupling.yaml on the velocity interface at 3e6 N/m, `admittance` appended to its
