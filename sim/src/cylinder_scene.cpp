@@ -190,15 +190,8 @@ void CylinderScene::releasePayload() {
 
 void CylinderScene::addObstacle(const Eigen::Vector3d& center, const Eigen::Vector3d& size) {
   auto* shape = world_.keep(std::make_unique<btBoxShape>(toBt(Eigen::Vector3d(0.5 * size))));
-  btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape);
-  info.m_startWorldTransform.setIdentity();
-  info.m_startWorldTransform.setOrigin(toBt(center));
-  info.m_friction = options_.plane_friction;
-  info.m_rollingFriction = 0;
-  info.m_spinningFriction = 0;
-  btRigidBody* box = world_.keep(std::make_unique<btRigidBody>(info));
-  world_.addRigidBody(box, kGroupEnvironment, kGroupPayload | kGroupRobot | kGroupTool);
-  obstacles_.push_back(box);
+  obstacles_.push_back(addStaticBody(world_, shape, Eigen::Isometry3d(Eigen::Translation3d(center)),
+                                     options_.plane_friction));
 }
 
 }  // namespace taskframe::sim

@@ -20,23 +20,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-/// A static body of `shape` at `T_world` with Coulomb coefficient `friction`, not yet in the
-/// world (addToWorld).
-btRigidBody* staticBody(World& world, btCollisionShape* shape, const Eigen::Isometry3d& T_world,
-                        double friction) {
-  btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape);
-  info.m_startWorldTransform = toBt(T_world);
-  info.m_friction = friction;
-  info.m_rollingFriction = 0;
-  info.m_spinningFriction = 0;
-  return world.keep(std::make_unique<btRigidBody>(info));
-}
-
-/// Adds an environment body: it collides with the payload and the arm.
-void addToWorld(World& world, btRigidBody* body) {
-  world.addRigidBody(body, kGroupEnvironment, kGroupPayload | kGroupRobot | kGroupTool);
-}
-
 // --- The plane ----------------------------------------------------------------------------
 
 /// A static plane whose top face is the x–y plane of T_world_plane (normal its z), friction and
@@ -46,13 +29,12 @@ class PlaneEnvironment final : public Environment {
   PlaneEnvironment(World& world, const CylinderSceneOptions& options)
       : world_(world), options_(options) {
     auto* shape = world.keep(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0.0));
-    plane_ = staticBody(world, shape, options.T_world_plane, options.plane_friction);
+    plane_ = addStaticBody(world, shape, options.T_world_plane, options.plane_friction);
     // Compliant plane: each of the ring's N points gets k/N and c/N (Bullet adds the payload's
     // default contact damping, 0.1 N·s/m per point; btManifoldResult: stiffnesses in series).
     if (options.plane_stiffness > 0)
       plane_->setContactStiffnessAndDamping(options.plane_stiffness / options.ring_spheres,
                                             options.plane_damping / options.ring_spheres);
-    addToWorld(world, plane_);
   }
   ~PlaneEnvironment() override { world_.dynamicsWorld().removeRigidBody(plane_); }
 
@@ -153,8 +135,7 @@ class HoleEnvironment final : public Environment {
  public:
   HoleEnvironment(World& world, const CylinderSceneOptions::Hole& hole)
       : world_(world), hole_(hole) {
-    block_ = staticBody(world, holeShape(world, hole), hole.T_world_hole, 0.0);
-    addToWorld(world, block_);
+    block_ = addStaticBody(world, holeShape(world, hole), hole.T_world_hole, 0.0);
   }
   ~HoleEnvironment() override { world_.dynamicsWorld().removeRigidBody(block_); }
 
@@ -293,6 +274,18 @@ void addEnvironment(const task::HybridTask& task, CylinderSceneOptions& options)
     options.crank = CylinderSceneOptions::Crank{scene.crank->center, scene.crank->axis,
                                                 scene.crank->friction_torque};
   }
+}
+
+btRigidBody* addStaticBody(World& world, btCollisionShape* shape, const Eigen::Isometry3d& T_world,
+                           double friction) {
+  btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape);
+  info.m_startWorldTransform = toBt(T_world);
+  info.m_friction = friction;
+  info.m_rollingFriction = 0;
+  info.m_spinningFriction = 0;
+  btRigidBody* body = world.keep(std::make_unique<btRigidBody>(info));
+  world.addRigidBody(body, kGroupEnvironment, kGroupPayload | kGroupRobot | kGroupTool);
+  return body;
 }
 
 std::unique_ptr<Environment> makeEnvironment(World& world, const CylinderSceneOptions& options) {

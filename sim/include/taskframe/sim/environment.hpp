@@ -14,6 +14,7 @@
 #include "taskframe/sim/world.hpp"
 #include "taskframe/task/hybrid_task.hpp"
 
+class btCollisionShape;
 class btRigidBody;
 
 namespace taskframe::sim {
@@ -62,6 +63,11 @@ void addEnvironment(const task::HybridTask& task, CylinderSceneOptions& options)
 /// The environment `options` describe: a hole, a crank, or (neither) the plane. Adds its bodies
 /// to `world` (which must outlive it).
 std::unique_ptr<Environment> makeEnvironment(World& world, const CylinderSceneOptions& options);
+
+/// A static environment body of `shape` at `T_world` (world), Coulomb coefficient `friction`, in
+/// the world: it collides with the payload and the arm.
+btRigidBody* addStaticBody(World& world, btCollisionShape* shape, const Eigen::Isometry3d& T_world,
+                           double friction);
 
 /// What the payload applied through its contact points in the last step (the manifolds' normal
 /// and friction impulses over dt), moments about `p_world_o`, and the centre of pressure.
