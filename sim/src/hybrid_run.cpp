@@ -310,7 +310,7 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   robot.setState(start.q, zero);
   CylinderScene scene(world, robot, scene_options);
   addLinkColliders(robot, arm_world);
-  WristSensor sensor(settings.sensor, dt, controlPeriod(task));
+  WristSensor sensor(settings.sensor, dt, controlSteps(task));
   JointFriction joint_friction(arm_world, settings.scene.joint_friction);
 
   // The controller (no Bullet inside).
@@ -339,8 +339,7 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   // controller's assumption about its contact (the slip check lets the contact's own sinking be).
   if (settings.scene.plane.stiffness)
     monitor_options.contact.normal_stiffness = *settings.scene.plane.stiffness;
-  monitor_options.contact.period_steps =
-      std::max(1, static_cast<int>(std::lround(controlPeriod(task) / dt)));
+  monitor_options.contact.period_steps = controlSteps(task);
   // A simulated plant waits for its controller: no deadline unless the caller sets one (a step
   // time measured here would also depend on the machine's load, docs/reliability.md).
   monitor_options.watchdog.step_time = options.watchdog_step_time >= 0

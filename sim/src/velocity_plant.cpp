@@ -108,17 +108,15 @@ control::Vector6d jointSpeedLimits(const model::RobotModel& robot) {
   return qd_max;
 }
 
+}  // namespace
+
 int controlSteps(const task::HybridTask& task) {
   const task::ControllerSettings& c = task.settings.controller;
-  if (!c.rate) return 1;
+  if (c.interface != task::ControllerSettings::Interface::kVelocity || !c.rate) return 1;
   return std::max(1, static_cast<int>(std::lround(1.0 / (*c.rate * task.settings.sim.dt))));
 }
 
-}  // namespace
-
 double controlPeriod(const task::HybridTask& task) {
-  if (task.settings.controller.interface != task::ControllerSettings::Interface::kVelocity)
-    return task.settings.sim.dt;
   return controlSteps(task) * task.settings.sim.dt;
 }
 
@@ -126,10 +124,10 @@ VelocityInterface::VelocityInterface(World& world, RobotBody& robot,
                                      control::HybridController& estimator,
                                      const task::HybridTask& task)
     : servo_(world, robot),
-      design_(admittanceFor(task, controlSteps(task) * task.settings.sim.dt)),
+      design_(admittanceFor(task, controlPeriod(task))),
       stiffness_(contactStiffness(task)),
-      controller_(estimator, task.settings.controller, design_,
-                  controlSteps(task) * task.settings.sim.dt, jointSpeedLimits(task.robot)),
+      controller_(estimator, task.settings.controller, design_, controlPeriod(task),
+                  jointSpeedLimits(task.robot)),
       steps_per_period_(controlSteps(task)),
       period_(steps_per_period_ * task.settings.sim.dt),
       delay_(task.settings.controller.servo_delay),

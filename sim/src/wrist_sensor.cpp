@@ -1,25 +1,24 @@
 #include "taskframe/sim/wrist_sensor.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 namespace taskframe::sim {
 
 namespace {
 
 /// Physics steps per reading that `sampling` averages: the period's, or one.
-std::size_t windowSize(const task::SensorSettings& settings, double dt, double reading_period) {
+std::size_t windowSize(const task::SensorSettings& settings, int steps_per_reading) {
   if (settings.sampling != task::SensorSettings::Sampling::kPeriodMean) return 1;
-  return static_cast<std::size_t>(std::max(1L, std::lround(reading_period / dt)));
+  return static_cast<std::size_t>(std::max(1, steps_per_reading));
 }
 
 }  // namespace
 
-WristSensor::WristSensor(const task::SensorSettings& settings, double dt, double reading_period,
+WristSensor::WristSensor(const task::SensorSettings& settings, double dt, int steps_per_reading,
                          unsigned seed)
     : settings_(settings),
       rng_(seed),
-      window_(windowSize(settings, dt, reading_period), Eigen::Matrix<double, 6, 1>::Zero()) {
+      window_(windowSize(settings, steps_per_reading), Eigen::Matrix<double, 6, 1>::Zero()) {
   constexpr double kPi = 3.14159265358979323846;
   // First-order low-pass, backward Euler: α = dt / (dt + 1/(2π f_c)); f_c = 0 means no filter.
   if (settings.filter_hz > 0) alpha_ = dt / (dt + 1.0 / (2.0 * kPi * settings.filter_hz));

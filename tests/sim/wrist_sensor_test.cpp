@@ -13,7 +13,7 @@ TEST_CASE("a sensor delayed by d samples reads the wrench of d samples ago") {
   for (int d : {0, 1, 3}) {
     task::SensorSettings settings;
     settings.delay_steps = d;
-    sim::WristSensor sensor(settings, 0.001, 0.001);
+    sim::WristSensor sensor(settings, 0.001, 1);
     for (int k = 0; k < 10; ++k) {
       const Eigen::Matrix<double, 6, 1> exact = Eigen::Matrix<double, 6, 1>::Constant(k);
       const double expected = std::max(0, k - d);  // sample k − d; sample 0 before it exists
@@ -27,9 +27,9 @@ TEST_CASE("a period-mean sensor reads the mean of the wrench over the controller
   // (k − 3)² … k² over a 4 ms period of 1 ms steps, of 0² … k² until four samples exist.
   task::SensorSettings settings;
   settings.sampling = task::SensorSettings::Sampling::kPeriodMean;
-  sim::WristSensor averaging(settings, 0.001, 0.004);
+  sim::WristSensor averaging(settings, 0.001, 4);
   settings.sampling = task::SensorSettings::Sampling::kInstant;
-  sim::WristSensor instant(settings, 0.001, 0.004);
+  sim::WristSensor instant(settings, 0.001, 4);
   for (int k = 0; k < 12; ++k) {
     const Eigen::Matrix<double, 6, 1> exact = Eigen::Matrix<double, 6, 1>::Constant(k * k);
     double sum = 0;

@@ -54,7 +54,10 @@ control::Vector6d contactStiffness(const task::HybridTask& task);
 /// kg·m², about the task axes at the start: a solid cylinder, Steiner from its centre).
 control::Vector6d payloadInertia(const task::HybridTask& task);
 
-/// The controller's period T (s): 1/rate for the velocity interface with a rate, else dt.
+/// Physics steps per control period m: 1 / (rate·dt) for the velocity interface with a rate,
+/// else 1 (the controller runs every physics step).
+int controlSteps(const task::HybridTask& task);
+/// The controller's period T = m dt (s).
 double controlPeriod(const task::HybridTask& task);
 
 /// The velocity-controlled plant and its controller, stepped from the runner's loop.

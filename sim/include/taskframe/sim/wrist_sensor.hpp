@@ -16,10 +16,10 @@ namespace taskframe::sim {
 
 class WristSensor {
  public:
-  /// `dt`: the internal sampling period, one physics step (s). `reading_period`: the
-  /// controller's period (s), the window of `sampling: period-mean`. `seed` makes the noise
+  /// `dt`: the internal sampling period, one physics step (s). `steps_per_reading`: physics
+  /// steps per controller period, the window of `sampling: period-mean`. `seed` makes the noise
   /// reproducible.
-  WristSensor(const task::SensorSettings& settings, double dt, double reading_period,
+  WristSensor(const task::SensorSettings& settings, double dt, int steps_per_reading,
               unsigned seed = 1);
 
   /// One reading from the exact wrench. Allocation-free.
