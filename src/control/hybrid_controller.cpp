@@ -15,6 +15,10 @@ namespace {
 
 /// Window (m) of arc length searched around the previous step's s for the closest path point.
 constexpr double kPathWindow = 0.05;
+/// The mass fit's gate: a sample enters when the payload's measured acceleration along the
+/// contact is at most this multiple of the commanded one plus the floor (m/s²).
+constexpr double kFitTracking = 2.0;
+constexpr double kFitTrackingFloor = 0.1;
 
 Eigen::Matrix3d expSo3(const Eigen::Vector3d& w) {
   const double angle = w.norm();
@@ -41,7 +45,8 @@ HybridController::HybridController(const model::RobotModel& robot,
       last_(model_.dof() - 1),
       dof_(model_.dof()),
       estimator_(payload, model_.gravity, dt, gains.force_filter_hz, gains.disturbance_filter_hz),
-      redundant_solver_(std::clamp(model_.dof(), 1, kMaxJoints)) {
+      redundant_solver_(std::clamp(model_.dof(), 1, kMaxJoints)),
+      mass_fit_(payload.inertial.mass) {
   if (dof_ < 6 || dof_ > kMaxJoints) {
     throw std::invalid_argument("the hybrid controller needs an arm of 6 or " +
                                 std::to_string(kMaxJoints) + " joints (this one has " +
@@ -133,6 +138,11 @@ void HybridController::reset(const Eigen::VectorXd& q, const Eigen::VectorXd& qd
   state_.posture_error = 0;
   restartTargets();
   integral_motion_world_.setZero();
+  wrench_held_world_.setZero();
+  force_axes_prev_ = {};
+  mass_fit_.reset();
+  estimator_.setMassCorrection(0);
+  accel_command_world_.setZero();
   estimator_.reset(sensor);
   dls_steps_ = 0;
   // The Jacobian-transpose and impedance laws' Cartesian gains act through the task inertia at
@@ -230,6 +240,7 @@ void HybridController::decoupledTorque(const Eigen::VectorXd& q, const Eigen::Ve
     b += movingFrameTerm(R_wt, state_.twist_task, state_.path_point.curvature,
                          state_.path_point.lateral);
   }
+  accel_command_world_ = b.head<3>();  // o_T's commanded acceleration, A a_T + Ȧ V_T
   b -= jdot_qdot_;
   resolveAcceleration(q, qd, b);
   if (state_.dls_active) ++dls_steps_;
@@ -250,7 +261,58 @@ void HybridController::decoupledTorque(const Eigen::VectorXd& q, const Eigen::Ve
   }
   tau_.noalias() = M_ * qdd_;
   tau_ += n_;
-  tau_.noalias() += J_.transpose() * (A * wrench_task);
+  // The identified mass δm with the COM, along the contact: δm [P a; r_oc × P a] (W).
+  Vector6d wrench_world = A * wrench_task + wrench_held_world_;
+  const Eigen::Vector3d f_mass =
+      mass_fit_.correction() * (P_untransmitted_world_ * estimator_.comAcceleration(motion_));
+  wrench_world.head<3>() += f_mass;
+  wrench_world.tail<3>() += (estimator_.comWorld(motion_) - motion_.p_world_o).cross(f_mass);
+  tau_.noalias() += J_.transpose() * wrench_world;
+}
+
+void HybridController::estimateWrench(const Vector6d& sensor, const AxisCommand& command) {
+  // The decoupled torque law's estimate only: the envelope campaign measured it there
+  // (docs/hybrid-control.md, "The natural constraints in the estimate").
+  P_untransmitted_world_.setZero();
+  const bool decoupled = gains_.law == task::ControllerSettings::Law::kDecoupled;
+  for (int i = 0; i < 3; ++i) {
+    if (!command.untransmitted_force[i] || !decoupled) continue;
+    const Eigen::Vector3d axis = state_.T_world_task.linear().col(i);
+    P_untransmitted_world_.noalias() += axis * axis.transpose();
+  }
+  estimator_.update(sensor, motion_, P_untransmitted_world_);
+  if (P_untransmitted_world_.isZero(0)) return;
+  // The residual there is (m̂ + δm − m) P a_c. A sample whose acceleration along the contact is
+  // far beyond the commanded one (an impact, a base rocking on its rim) stays out of the fit:
+  // the sensor, a sample late and filtered, does not see such steps in phase with a_c.
+  const Eigen::Vector3d a_com = P_untransmitted_world_ * estimator_.comAcceleration(motion_);
+  const Eigen::Vector3d a_command = P_untransmitted_world_ * accel_command_world_;
+  if (a_com.norm() > kFitTracking * a_command.norm() + kFitTrackingFloor) return;
+  const Eigen::Vector3d residual =
+      -(P_untransmitted_world_ * estimator_.wrenchWorldRaw().head<3>());
+  mass_fit_.add(residual, a_com);
+  estimator_.setMassCorrection(mass_fit_.correction());
+}
+
+void HybridController::transferMotionIntegral(const Matrix6d& A, const AxisCommand& command) {
+  Vector6d integral_task = A.transpose() * integral_motion_world_;
+  Vector6d a_held = Vector6d::Zero();
+  bool any = false;
+  for (int i = 0; i < 6; ++i) {
+    if (!command.force[i] || force_axes_prev_[i]) continue;
+    a_held[i] = gains_.motion_ki[i] * integral_task[i];
+    integral_task[i] = 0;
+    any = true;
+  }
+  if (!any) return;
+  // q̈* = J_o⁻¹ A a gives τ = M J_o⁻¹ A a = J_oᵀ Λ A a with Λ = (J_o M⁻¹ J_oᵀ)⁻¹ (Khatib 1987,
+  // eq. 11; for 7 joints through J̄, eq. 51): the wrench in W the held acceleration produced at
+  // this pose. What it holds, a weight error, is a wrench fixed in W; as an acceleration it would
+  // change with Λ(q) along the path. Once per phase switch, not per step.
+  const TaskJacobianTransposed Minv_Jt = M_.llt().solve(J_.transpose());
+  const Matrix6d lambda_world = (J_ * Minv_Jt).inverse();
+  wrench_held_world_.noalias() += lambda_world * (A * a_held);
+  integral_motion_world_ = A * integral_task;
 }
 
 const JointVector& HybridController::step(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
@@ -262,12 +324,16 @@ const JointVector& HybridController::step(const Eigen::VectorXd& q, const Eigen:
 
   // Contact wrench estimate F̂: tared, payload-compensated, low-pass filtered (in W, then to T).
   estimateAcceleration(qd);
-  estimator_.update(sensor, motion_);
+  estimateWrench(sensor, command);
   state_.wrench_task_raw.noalias() = A.transpose() * estimator_.wrenchWorldRaw();
   state_.wrench_task.noalias() = A.transpose() * estimator_.wrenchWorld();
 
   // Motion errors e_T (docs/control-reference.md step 1).
   updateMotionErrors(command);
+
+  using Law = task::ControllerSettings::Law;
+  if (gains_.law == Law::kDecoupled) transferMotionIntegral(A, command);
+  force_axes_prev_ = command.force;
 
   // Conditional integration (anti-windup against torque saturation; Åström & Murray, Feedback
   // Systems, 2008, §10.4): this step's integrator updates are undone if τ saturates below.
@@ -283,7 +349,6 @@ const JointVector& HybridController::step(const Eigen::VectorXd& q, const Eigen:
   const Vector6d integral_task = A.transpose() * integral_motion_world_;
   const Vector6d a_task = taskAcceleration(command, V, state_.error_task, integral_task, gains_);
 
-  using Law = task::ControllerSettings::Law;
   if (gains_.law == Law::kDecoupled) {
     decoupledTorque(q, qd, A, a_task, command);
   } else {

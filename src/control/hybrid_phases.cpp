@@ -17,6 +17,12 @@ bool isTare(const std::string& name) { return name.find("tare") != std::string::
 HybridPhases::HybridPhases(const task::HybridTask& task, double dt, ContactLossRule loss)
     : task_(task), dt_(dt), loss_(loss) {
   timeline_.reserve(task.phases.size() + 2);
+  const auto natural = task::naturalConstraintsOf(task.contact);
+  // A plane contact's tangent directions (its normal is T's z); the other contacts' untransmitted
+  // forces are not measured yet.
+  for (int i = 0; i < 3; ++i)
+    untransmitted_force_[i] =
+        task::isPlaneContact(task.contact.type) && natural[i] == task::Quantity::kWrench;
 }
 
 const std::string& HybridPhases::phaseName() const {
@@ -113,6 +119,8 @@ const AxisCommand& HybridPhases::update(double t, HybridController& controller) 
   }
   command_.follow_path = phase.follows_path && task_.path.has_value();
   command_.in_contact = phase.in_contact;
+  for (int i = 0; i < 3; ++i)
+    command_.untransmitted_force[i] = phase.in_contact && untransmitted_force_[i];
   for (int i = 0; i < 6; ++i) {
     const task::ArtificialConstraint& a = phase.artificial[i];
     const double value = a.reference.value(tp, path_speed) + (phase.in_contact ? offset_[i] : 0.0);

@@ -176,3 +176,43 @@ TEST_CASE("wrench estimator: a non-finite reading is replaced by the last finite
   CHECK(estimator.wrenchWorldRaw().allFinite());
   CHECK((estimator.wrenchWorldRaw() - before).norm() == 0);
 }
+
+TEST_CASE(
+    "wrench estimator: a mass error shows in the untransmitted directions and stays out of the "
+    "contact moment") {
+  // The plant's payload is 40 % heavier than the model's. It slides on a frictionless plane
+  // (normal z of W, untransmitted x, y), accelerated along it without turning, and the plane
+  // pushes back at o_T with a normal force and a couple only. Gravity is left out: the tare
+  // takes the weight's share of the error (the test above), not the contact.
+  const Eigen::Vector3d no_gravity = Eigen::Vector3d::Zero();
+  control::GrippedPayload plant = testPayload();
+  plant.inertial.mass = 1.4 * testPayload().inertial.mass;
+  const control::WrenchEstimator truth(plant, no_gravity, 0.001, 50, 20);
+  const control::WrenchEstimator model(testPayload(), no_gravity, 0.001, 50, 20);
+  PayloadMotion m = testMotion(plant);
+  m.twist_world_o << 0.05, -0.02, 0, 0, 0, 0;
+  m.accel_world_o << 0.6, -0.8, 0, 0, 0, 0;
+  const Eigen::Vector3d F(0, 0, -10.0), C(0.02, -0.01, 0);
+  const Eigen::Matrix3d& R_wt = m.T_world_tool.linear();
+  const Eigen::Vector3d r_to = m.p_world_o - m.T_world_tool.translation();
+  Vector6d reading = truth.freeSensorReading(m);
+  reading.head<3>() -= R_wt.transpose() * F;
+  reading.tail<3>() -= R_wt.transpose() * (C + r_to.cross(F));
+  Eigen::Matrix3d P = Eigen::Matrix3d::Zero();
+  P(0, 0) = P(1, 1) = 1;
+  // The force keeps the model's error along the plane in both cases: the flange supplies m a,
+  // the model accounts for m̂ a, so the estimate finds (m − m̂) a of push there.
+  const double dm = plant.inertial.mass - testPayload().inertial.mass;
+  const Eigen::Vector3d force_error = dm * m.accel_world_o.head<3>();
+  const Vector6d plain = model.contactWrenchWorld(reading, m);
+  const Vector6d natural = model.contactWrenchWorld(reading, m, P);
+  CHECK((plain.head<3>() - (F + force_error)).norm() <= 1e-12);
+  CHECK((natural.head<3>() - (F + force_error)).norm() <= 1e-12);
+  // Without the natural constraints the error, a force at the COM, reaches the moment about
+  // o_T with its lever arm: r_oc × (m − m̂) a, 20 mN·m here, more than a 1 N force holds on a
+  // 5 mm base. With them the moment is the plane's couple.
+  const Eigen::Vector3d r_oc = m.T_world_payload * plant.inertial.com - m.p_world_o;
+  CHECK((plain.tail<3>() - (C + r_oc.cross(force_error))).norm() <= 1e-12);
+  CHECK(r_oc.cross(force_error).norm() > 5e-3);
+  CHECK((natural.tail<3>() - C).norm() <= 1e-12);
+}

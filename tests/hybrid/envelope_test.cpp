@@ -15,8 +15,8 @@ namespace {
 using Edits = std::vector<std::pair<std::string, std::string>>;
 
 /// tasks/cylinder_slide.yaml with each `from` text replaced by its `to` (each must occur) and the
-/// corner path, read through the real reader; a short tare unless `file_tare`.
-task::HybridTask variant(const Edits& edits, bool file_tare = false) {
+/// corner path unless `file_path`, read through the real reader; a short tare unless `file_tare`.
+task::HybridTask variant(const Edits& edits, bool file_tare = false, bool file_path = false) {
   std::string text = readText(taskFile());
   for (const auto& [from, to] : edits) {
     const std::size_t at = text.find(from);
@@ -27,7 +27,10 @@ task::HybridTask variant(const Edits& edits, bool file_tare = false) {
   const std::size_t a = text.find(key);
   const std::size_t b = text.find("]]", a);
   std::ostringstream edited;
-  edited << text.substr(0, a) << "points: " << kCornerPath << text.substr(b + 2);
+  if (file_path)
+    edited << text;
+  else
+    edited << text.substr(0, a) << "points: " << kCornerPath << text.substr(b + 2);
   const auto reader = yaml::Reader::fromString(edited.str(), taskFile());
   task::HybridTask task = task::readHybridTask(reader);
   if (!file_tare) task.phases[0].until.threshold = 0.2;  // short tare
@@ -60,8 +63,8 @@ Verdict envelopeTargets(const task::HybridTask& task, const sim::HybridRunResult
   return {why.str().empty(), why.str()};
 }
 
-void requireEnvelope(const Edits& edits) {
-  const task::HybridTask task = variant(edits);
+void requireEnvelope(const Edits& edits, bool file_path = false) {
+  const task::HybridTask task = variant(edits, false, file_path);
   const sim::HybridRunResult run = sim::runHybrid(task, shortOptions(-1));
   REQUIRE_FALSE(run.refusal);
   REQUIRE_FALSE(run.diverged);
@@ -191,4 +194,23 @@ TEST_CASE(
   const Verdict v = envelopeTargets(task, run);
   INFO(v.why);
   CHECK(v.met);
+}
+
+TEST_CASE(
+    "a heavy payload with its model 10 % light, pressed lightly and accelerated: the free-space "
+    "integral held on as a wrench in W") {
+  // Modelled on sample 127 of the envelope campaign (docs/hybrid-control.md, "The envelope
+  // campaign"): 4 kg on a 7.8 cm base at 0.12 m/s on the file's path, the model's payload 0.4 kg
+  // and its links 10 % light. In free space the motion integral holds the missing weight; held on
+  // as an acceleration after the switch it became Λ(q) K_i ∫ e, and Λ changes along the path:
+  // f_z drifted off its reference (rms 0.14 N against the 0.07 N bound; red without
+  // HybridController::transferMotionIntegral). Held as the wrench it produced at the switch, it
+  // stays what the missing weight needs.
+  requireEnvelope(
+      {{"f_z: -10", "f_z: -3.5"},
+       {"mass: 0.8", "mass: 4.0"},
+       {"radius: 0.04", "radius: 0.078"},
+       {"speed: 0.05, accel: 0.25", "speed: 0.12, accel: 0.57"},
+       {"sim: {", "controller: {model: {payload: {mass: 3.6}, link_mass_scale: 0.9}}\nsim: {"}},
+      true);
 }

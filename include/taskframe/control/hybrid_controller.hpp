@@ -24,6 +24,7 @@
 #include "taskframe/control/gripped_payload.hpp"
 #include "taskframe/control/hybrid_laws.hpp"
 #include "taskframe/control/jacobian_solve.hpp"
+#include "taskframe/control/payload_mass_fit.hpp"
 #include "taskframe/control/wrench_estimator.hpp"
 #include "taskframe/model/payload.hpp"
 #include "taskframe/model/robot_model.hpp"
@@ -123,6 +124,14 @@ class HybridController {
   /// τ = M q̈* + n + J_oᵀ A F.
   void decoupledTorque(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Matrix6d& A,
                        const Vector6d& a_task, const AxisCommand& command);
+  /// The decoupled law's bumpless transfer: on the axes that became force-controlled this step,
+  /// what the motion integral held (an acceleration, K_i ∫ e) becomes the wrench it produced,
+  /// Λ A K_i ∫ e, held constant in W from then on (docs/hybrid-control.md, "Integral action on
+  /// the motion axes").
+  void transferMotionIntegral(const Matrix6d& A, const AxisCommand& command);
+  /// The wrench estimate of this step, and with it the fit of the payload's mass: the force
+  /// directions the contact cannot transmit (AxisCommand::untransmitted_force) in W.
+  void estimateWrench(const Vector6d& sensor, const AxisCommand& command);
   /// q̈* = J_o⁻¹ b (DLS near singularities), or for 7 joints J̄ b + (I − J̄ J_o) q̈₀.
   void resolveAcceleration(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Vector6d& b);
 
@@ -158,8 +167,13 @@ class HybridController {
   Eigen::Matrix3d R_desired_;
   Vector6d integral_ = Vector6d::Zero();               // ∫ (F_d − F̂) dt, T axes
   Vector6d integral_motion_world_ = Vector6d::Zero();  // ∫ A S_v e_T dt, W axes (m·s, rad·s)
-  JointVector tau_max_;                                // N·m, 0 = unlimited
-  JointVector tau_last_finite_;                        // the last finite command (N·m)
+  Vector6d wrench_held_world_ = Vector6d::Zero();      // the transferred integral, [N; N·m] in W
+  PayloadMassFit mass_fit_;                            // δm from the untransmitted residual
+  Eigen::Matrix3d P_untransmitted_world_ = Eigen::Matrix3d::Zero();  // this step's, W
+  Eigen::Vector3d accel_command_world_ = Eigen::Vector3d::Zero();    // o_T's, last step, m/s²
+  std::array<bool, 6> force_axes_prev_{};                            // S_f of the last step
+  JointVector tau_max_;                                              // N·m, 0 = unlimited
+  JointVector tau_last_finite_;  // the last finite command (N·m)
   double s_hint_ = 0;
   long dls_steps_ = 0;
   ControllerState state_;

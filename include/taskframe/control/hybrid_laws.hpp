@@ -27,6 +27,11 @@ struct AxisCommand {
   /// In contact: the contact model says the wrench on the motion axes is zero, so what the sensor
   /// measures there is a disturbance, which the decoupled law may cancel.
   bool in_contact = false;
+  /// In contact: the translational axes of T whose force the contact model cannot transmit (its
+  /// natural constraint f_i = 0: a frictionless plane's x and y). The decoupled law's estimate
+  /// leaves what it finds there out of the contact moment and fits the payload's mass from it
+  /// (docs/hybrid-control.md, "The natural constraints in the estimate").
+  std::array<bool, 3> untransmitted_force{};
 };
 
 /// Force axes: F* = F_d + K_P (F_d − F̂) + K_I ∫ (F_d − F̂) dt with the integral clamped to

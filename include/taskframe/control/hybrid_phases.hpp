@@ -84,6 +84,8 @@ class HybridPhases {
   Vector6d ref0_ = Vector6d::Zero();
   Vector6d offset_ = Vector6d::Zero();
   AxisCommand command_;
+  /// The translational axes whose natural constraint (of the contact model) is f_i = 0.
+  std::array<bool, 3> untransmitted_force_{};
   std::vector<PhaseRecord> timeline_;
   std::string hold_name_ = "hold", done_name_ = "done";
 };

@@ -48,8 +48,11 @@ class WrenchEstimator {
   bool taring() const { return taring_; }
   const Vector6d& sensorBias() const { return bias_sensor_; }
 
-  /// One sample. A non-finite reading is replaced by the last finite one.
-  void update(const Vector6d& sensor_tool, const PayloadMotion& motion);
+  /// One sample. A non-finite reading is replaced by the last finite one. `P_untransmitted_world`
+  /// projects onto the force directions (W) the contact cannot transmit (its natural constraints
+  /// f_i = 0; zero when there is none or out of contact): see contactWrenchWorld.
+  void update(const Vector6d& sensor_tool, const PayloadMotion& motion,
+              const Eigen::Matrix3d& P_untransmitted_world = Eigen::Matrix3d::Zero());
 
   /// The last sample's contact wrench at o_T in W ([f; m], payload on environment): unfiltered,
   /// filtered, and the force through the disturbance filter.
@@ -58,10 +61,25 @@ class WrenchEstimator {
   const Eigen::Vector3d& disturbanceForceWorld() const { return disturbance_force_world_; }
 
   /// The contact wrench at o_T in W for a (tared) reading and the payload's motion: Newton–Euler
-  /// on the payload (Siciliano et al., Robotics, 2009, eqs. 7.103–7.104).
-  Vector6d contactWrenchWorld(const Vector6d& sensor_tool, const PayloadMotion& motion) const;
+  /// on the payload (Siciliano et al., Robotics, 2009, eqs. 7.103–7.104). In the directions
+  /// `P_untransmitted_world` projects onto, the contact's force is zero by its natural
+  /// constraints, so what the estimate finds there is the model's error in the payload's
+  /// inertial force (a mass error times the acceleration): a force at the COM, not at o_T. The
+  /// moment about o_T is then taken with that component at its natural value, zero
+  /// (docs/hybrid-control.md, "The natural constraints in the estimate"); the force keeps it.
+  Vector6d contactWrenchWorld(
+      const Vector6d& sensor_tool, const PayloadMotion& motion,
+      const Eigen::Matrix3d& P_untransmitted_world = Eigen::Matrix3d::Zero()) const;
   /// The reading of a free payload (no contact) for its motion.
   Vector6d freeSensorReading(const PayloadMotion& motion) const;
+
+  /// δm (kg): the payload's mass as identified (PayloadMassFit) minus the model's. It adds to
+  /// the mass that the payload's acceleration demands; the weight's error stays in the tare's
+  /// bias, which was taken with the model's mass.
+  void setMassCorrection(double delta_mass) { mass_correction_ = delta_mass; }
+  /// The payload's COM in W (m), and its acceleration (m/s², W) for the motion.
+  Eigen::Vector3d comWorld(const PayloadMotion& motion) const;
+  Eigen::Vector3d comAcceleration(const PayloadMotion& motion) const;
 
  private:
   /// Force and moment about the COM (W) that all but gravity must apply to the payload for its
@@ -84,6 +102,7 @@ class WrenchEstimator {
   Vector6d bias_sum_ = Vector6d::Zero();
   long bias_count_ = 0;
   bool taring_ = false;
+  double mass_correction_ = 0;  // δm, kg
 };
 
 }  // namespace taskframe::control
