@@ -3,14 +3,15 @@
 # tasks/campaigns/cylinder_envelope.yaml (samples 1, 26, 51, …: 20 Latin-hypercube samples spread
 # over the whole envelope), run by `taskframe sweep` and judged by the base file's expectations
 # on Bullet's ground truth. No sample may be refused (exit 2) or crash (exit 3); at least MIN_OK
-# of the 20 must meet every target. MIN_OK is the figure measured when the subset was added, not
-# the bar (all of them): a regression of the controller or the plant turns it red, and
-# docs/hybrid-control.md, "The envelope, measured", says which samples still miss and why.
+# of the 20 must meet every target. MIN_OK is the figure measured last (16 when the subset was
+# added, 17 with the integral held as a wrench and the mass fit), not the bar (all of
+# them): a regression of the controller or the plant turns it red, and docs/hybrid-control.md,
+# "The envelope, measured", says which samples still miss and why.
 #   envelope_subset_test.sh TASKFRAME SOURCE_DIR
 set -euo pipefail
 exe=$1
 source_dir=$2
-min_ok=16
+min_ok=17
 out=$(mktemp -d "${TMPDIR:-/tmp}/taskframe-envelope.XXXXXX")
 trap 'rm -rf "$out"' EXIT
 set +e
