@@ -143,6 +143,7 @@ void HybridController::reset(const Eigen::VectorXd& q, const Eigen::VectorXd& qd
   mass_fit_.reset();
   estimator_.setMassCorrection(0);
   accel_command_world_.setZero();
+  accel_com_untransmitted_world_.setZero();
   estimator_.reset(sensor);
   dls_steps_ = 0;
   // The Jacobian-transpose and impedance laws' Cartesian gains act through the task inertia at
@@ -263,8 +264,7 @@ void HybridController::decoupledTorque(const Eigen::VectorXd& q, const Eigen::Ve
   tau_ += n_;
   // The identified mass δm with the COM, along the contact: δm [P a; r_oc × P a] (W).
   Vector6d wrench_world = A * wrench_task + wrench_held_world_;
-  const Eigen::Vector3d f_mass =
-      mass_fit_.correction() * (P_untransmitted_world_ * estimator_.comAcceleration(motion_));
+  const Eigen::Vector3d f_mass = mass_fit_.correction() * accel_com_untransmitted_world_;
   wrench_world.head<3>() += f_mass;
   wrench_world.tail<3>() += (estimator_.comWorld(motion_) - motion_.p_world_o).cross(f_mass);
   tau_.noalias() += J_.transpose() * wrench_world;
@@ -274,18 +274,21 @@ void HybridController::estimateWrench(const Vector6d& sensor, const AxisCommand&
   // The decoupled torque law's estimate only: the envelope campaign measured it there
   // (docs/hybrid-control.md, "The natural constraints in the estimate").
   P_untransmitted_world_.setZero();
-  const bool decoupled = gains_.law == task::ControllerSettings::Law::kDecoupled;
-  for (int i = 0; i < 3; ++i) {
-    if (!command.untransmitted_force[i] || !decoupled) continue;
-    const Eigen::Vector3d axis = state_.T_world_task.linear().col(i);
-    P_untransmitted_world_.noalias() += axis * axis.transpose();
+  accel_com_untransmitted_world_.setZero();
+  if (gains_.law == task::ControllerSettings::Law::kDecoupled) {
+    for (int i = 0; i < 3; ++i) {
+      if (!command.untransmitted_force[i]) continue;
+      const Eigen::Vector3d axis = state_.T_world_task.linear().col(i);
+      P_untransmitted_world_.noalias() += axis * axis.transpose();
+    }
   }
   estimator_.update(sensor, motion_, P_untransmitted_world_);
   if (P_untransmitted_world_.isZero(0)) return;
   // The residual there is (m̂ + δm − m) P a_c. A sample whose acceleration along the contact is
   // far beyond the commanded one (an impact, a base rocking on its rim) stays out of the fit:
   // the sensor, a sample late and filtered, does not see such steps in phase with a_c.
-  const Eigen::Vector3d a_com = P_untransmitted_world_ * estimator_.comAcceleration(motion_);
+  accel_com_untransmitted_world_ = P_untransmitted_world_ * estimator_.comAcceleration(motion_);
+  const Eigen::Vector3d& a_com = accel_com_untransmitted_world_;
   const Eigen::Vector3d a_command = P_untransmitted_world_ * accel_command_world_;
   if (a_com.norm() > kFitTracking * a_command.norm() + kFitTrackingFloor) return;
   const Eigen::Vector3d residual =

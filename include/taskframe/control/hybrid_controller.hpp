@@ -171,8 +171,9 @@ class HybridController {
   PayloadMassFit mass_fit_;                            // δm from the untransmitted residual
   Eigen::Matrix3d P_untransmitted_world_ = Eigen::Matrix3d::Zero();  // this step's, W
   Eigen::Vector3d accel_command_world_ = Eigen::Vector3d::Zero();    // o_T's, last step, m/s²
-  std::array<bool, 6> force_axes_prev_{};                            // S_f of the last step
-  JointVector tau_max_;                                              // N·m, 0 = unlimited
+  Eigen::Vector3d accel_com_untransmitted_world_ = Eigen::Vector3d::Zero();  // P a_c, m/s²
+  std::array<bool, 6> force_axes_prev_{};                                    // S_f of the last step
+  JointVector tau_max_;                                                      // N·m, 0 = unlimited
   JointVector tau_last_finite_;  // the last finite command (N·m)
   double s_hint_ = 0;
   long dls_steps_ = 0;
