@@ -366,7 +366,7 @@ RunRecord runHybridTask(const yaml::Reader& reader, const RunOptions& options) {
   sim::ReplayRecorder replay;
   sim::HybridRunResult run = sim::runHybrid(task, {}, &replay);
   if (run.refusal) throw *run.refusal;
-  run.log.write((record.dir / "log.csv").string(), run.phase_column, run.phase_names);
+  run.log.write((record.dir / "log.csv").string(), run.columns.phase, run.phase_names);
   replay.write(record.dir / "replay.json");
   const sim::HybridEvaluation ev = sim::evaluateHybrid(task, run);
   std::optional<sim::CouplingMatrix> coupling;

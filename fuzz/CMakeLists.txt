@@ -5,11 +5,14 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "TASKFRAME_FUZZ needs clang (libFuzzer): configure with CXX=clang++-14")
 endif()
 set(fuzz_targets robot hybrid kinematic time-scaling regulation campaign csv urdf)
+# The entry (every reader behind one function) compiled once; each program adds its target's name.
+add_library(fuzz_entry OBJECT fuzz_entry.cpp)
+target_compile_definitions(fuzz_entry PRIVATE TASKFRAME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(fuzz_entry PUBLIC taskframe_core yaml-cpp)  # the entry reads YAML
 foreach(target ${fuzz_targets})
   string(REPLACE "-" "_" name ${target})
-  add_executable(fuzz_${name} fuzz_target.cpp fuzz_entry.cpp)
-  target_compile_definitions(fuzz_${name} PRIVATE TASKFRAME_FUZZ_TARGET="${target}"
-                                                  TASKFRAME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  target_link_libraries(fuzz_${name} PRIVATE taskframe_core yaml-cpp)  # the entry reads YAML
+  add_executable(fuzz_${name} fuzz_target.cpp)
+  target_compile_definitions(fuzz_${name} PRIVATE TASKFRAME_FUZZ_TARGET="${target}")
+  target_link_libraries(fuzz_${name} PRIVATE fuzz_entry)  # its object and usage requirements
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
 endforeach()

@@ -11,18 +11,17 @@ namespace {
 
 /// max |10 ms moving average of (stepped − unstepped)| over (t_from, t_to]; the average starts a
 /// window before t_from, where both runs are still identical.
-double maxAveragedDifference(const HybridLog& stepped, const HybridLog& unstepped,
-                             const std::string& column, double t_from, double t_to, double dt) {
-  const int c = stepped.find(column), cu = unstepped.find(column);
-  if (c < 0 || cu < 0) throw std::runtime_error("coupling: the log has no column " + column);
+double maxAveragedDifference(const HybridRunResult& stepped, const HybridRunResult& unstepped,
+                             const std::string& quantity, double t_from, double t_to, double dt) {
+  const int c = stepped.columns.of(quantity), cu = unstepped.columns.of(quantity);
   const int window = MovingAverage::samplesIn(kContactAverageWindow, dt);
   MovingAverage average(window);
   double largest = 0;
-  const std::size_t rows = std::min(stepped.rows(), unstepped.rows());
+  const std::size_t rows = std::min(stepped.log.rows(), unstepped.log.rows());
   for (std::size_t r = 0; r < rows; ++r) {
-    const double t = stepped.at(r, 0);
+    const double t = stepped.log.at(r, stepped.columns.t);
     if (t <= t_from - (window + 0.5) * dt || t > t_to + 0.5 * dt) continue;
-    const double mean = average.push(stepped.at(r, c) - unstepped.at(r, cu));
+    const double mean = average.push(stepped.log.at(r, c) - unstepped.log.at(r, cu));
     if (average.full()) largest = std::max(largest, std::abs(mean));
   }
   return largest;
@@ -72,8 +71,8 @@ CouplingMatrix measureCoupling(const task::HybridTask& task, const task::Couplin
     const HybridRunResult stepped = runHybrid(task, o);
     m.contact_lost = m.contact_lost || stepped.contact_lost;
     for (int i = 0; i < n; ++i) {
-      m.response(i, j) = maxAveragedDifference(stepped.log, unstepped.log, m.quantities[i],
-                                               m.step_time, t_end, dt);
+      m.response(i, j) =
+          maxAveragedDifference(stepped, unstepped, m.quantities[i], m.step_time, t_end, dt);
     }
   }
   m.normalized.setZero(n, n);

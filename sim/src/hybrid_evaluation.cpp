@@ -6,15 +6,6 @@
 namespace taskframe::sim {
 namespace {
 
-const char* kTwist[6] = {"v_x", "v_y", "v_z", "w_x", "w_y", "w_z"};
-const char* kWrench[6] = {"f_x", "f_y", "f_z", "m_x", "m_y", "m_z"};
-
-/// The log column judged for a quantity (f_z: its 10 ms moving average).
-int judgedColumn(const HybridLog& log, const std::string& q) {
-  if (q == "f_z") return log.find("f_z_avg10ms");
-  return log.find(q);
-}
-
 struct Window {
   double t0, t1;
 };
@@ -77,6 +68,7 @@ HybridEvaluation evaluateHybrid(const task::HybridTask& task, const HybridRunRes
   HybridEvaluation ev;
   ev.settle = settle;
   const HybridLog& log = run.log;
+  const HybridLogColumns& cols = run.columns;
   const std::vector<Window> contact = windows(task, run, "", settle);
   if (!contact.empty()) {
     ev.window_start = contact.front().t0;
@@ -89,15 +81,15 @@ HybridEvaluation evaluateHybrid(const task::HybridTask& task, const HybridRunRes
   const task::Selection& sel = slide ? slide->selection : task.selection;
   for (int i = 0; i < 6; ++i) {
     const bool force = sel.isForce(task::axisAt(i));
-    const std::string art = force ? kWrench[i] : kTwist[i];
-    const std::string nat = force ? kTwist[i] : kWrench[i];
+    const task::Quantity art = force ? task::Quantity::kWrench : task::Quantity::kTwist;
     for (int pass = 0; pass < 2; ++pass) {
-      const std::string q = pass == 0 ? art : nat;
-      const int col = judgedColumn(log, q);
-      const int ref = pass == 0 ? log.find(q + "_ref") : -1;
+      const std::string q(
+          task::quantityName(pass == 0 ? art : task::complement(art), task::axisAt(i)));
+      const int col = cols.of(q, true);
+      const int ref = pass == 0 ? cols.referenceOf(q) : -1;
       Accumulator a;
       for (std::size_t r = 0; r < log.rows(); ++r) {
-        if (!inWindows(contact, log.at(r, 0))) continue;
+        if (!inWindows(contact, log.at(r, cols.t))) continue;
         const double v = log.at(r, col);
         const double rv = ref >= 0 ? log.at(r, ref) : 0.0;
         if (!std::isfinite(v) || !std::isfinite(rv)) continue;
@@ -115,30 +107,27 @@ HybridEvaluation evaluateHybrid(const task::HybridTask& task, const HybridRunRes
     }
   }
   // Path, contact quality.
-  const int c_path = log.find("path_error"), c_points = log.find("contact_points"),
-            c_cop = log.find("cop_margin"), c_tilt = log.find("tilt"),
-            c_moment = log.find("contact_moment"), c_vx = log.find("v_x"),
-            c_vx_ref = log.find("v_x_ref"), c_kappa = log.find("curvature");
   Accumulator path, moment, vx;
   ev.points_min = 1 << 30;
   ev.cop_margin_min = 1e9;
   const double dt = task.settings.sim.dt;
   for (std::size_t r = 0; r < log.rows(); ++r) {
-    if (!inWindows(contact, log.at(r, 0))) continue;
+    if (!inWindows(contact, log.at(r, cols.t))) continue;
     ++ev.samples;
-    path.add(log.at(r, c_path), 0, 0);
-    const int points = static_cast<int>(log.at(r, c_points));
+    path.add(log.at(r, cols.path_error), 0, 0);
+    const int points = static_cast<int>(log.at(r, cols.contact_points));
     ev.points_min = std::min(ev.points_min, points);
     if (points == 0) {
       ev.contact_lost_time += dt;
       ev.cop_margin_min = std::min(ev.cop_margin_min, -1.0);
     } else {
-      ev.cop_margin_min = std::min(ev.cop_margin_min, log.at(r, c_cop));
-      moment.add(log.at(r, c_moment), 0, 0);
+      ev.cop_margin_min = std::min(ev.cop_margin_min, log.at(r, cols.cop_margin));
+      moment.add(log.at(r, cols.contact_moment), 0, 0);
     }
-    ev.tilt_max = std::max(ev.tilt_max, log.at(r, c_tilt));
-    if (c_kappa >= 0 && log.at(r, c_kappa) == 0.0 && std::isfinite(log.at(r, c_vx_ref))) {
-      vx.add(log.at(r, c_vx) - log.at(r, c_vx_ref), 0, 0);
+    ev.tilt_max = std::max(ev.tilt_max, log.at(r, cols.tilt));
+    const double v_x_ref = log.at(r, cols.twist_ref[0]);
+    if (log.at(r, cols.curvature) == 0.0 && std::isfinite(v_x_ref)) {
+      vx.add(log.at(r, cols.twist[0]) - v_x_ref, 0, 0);
     }
   }
   if (ev.samples == 0) {
@@ -158,24 +147,12 @@ HybridEvaluation evaluateHybrid(const task::HybridTask& task, const HybridRunRes
     std::vector<Window> whole;
     if (e.phase.empty()) whole.push_back({e.settle, 1e300});
     const std::vector<Window>& use = e.phase.empty() ? whole : w;
-    int col = -1, ref = -1;
-    bool absolute = false;
-    if (e.quantity == "path_error") {
-      col = c_path;
-      absolute = true;
-    } else if (e.quantity == "tilt") {
-      col = c_tilt;
-    } else if (e.quantity == "contact_moment") {
-      col = c_moment;
-    } else if (e.quantity == "cop_margin") {
-      col = c_cop;
-    } else {
-      col = judgedColumn(log, e.quantity);
-      ref = log.find(e.quantity + "_ref");
-    }
+    // (the reader accepts only quantities the log has)
+    const int col = cols.of(e.quantity, true), ref = cols.referenceOf(e.quantity);
+    const bool absolute = e.quantity == "path_error";  // signed in the log
     Accumulator a;
     for (std::size_t r = 0; r < log.rows(); ++r) {
-      if (!inWindows(use, log.at(r, 0))) continue;
+      if (!inWindows(use, log.at(r, cols.t))) continue;
       double v = log.at(r, col);
       if (absolute) v = std::abs(v);
       double rv = 0;

@@ -101,7 +101,78 @@ int startCollision(const model::RobotModel& arm_world, const CylinderSceneOption
   return linkTouchingEnvironmentNow(world, robot);
 }
 
+/// The run's columns, added to its log in log.csv's order.
+HybridLogColumns addColumns(HybridLog& log, const task::HybridTask& task, bool velocity_interface) {
+  HybridLogColumns c;
+  c.t = log.add("t");
+  c.phase = log.add("phase");
+  c.s = log.add("s");
+  c.s_ref = log.add("s_ref");
+  c.path_error = log.add("path_error");
+  c.curvature = log.add("curvature");
+  auto name = [](task::Quantity q, int i) {
+    return std::string(task::quantityName(q, task::axisAt(i)));
+  };
+  for (int i = 0; i < 6; ++i) {
+    c.twist[i] = log.add(name(task::Quantity::kTwist, i));
+    c.twist_ref[i] = log.add(name(task::Quantity::kTwist, i) + "_ref");
+  }
+  for (int i = 0; i < 6; ++i) {
+    c.wrench[i] = log.add(name(task::Quantity::kWrench, i));
+    c.wrench_ref[i] = log.add(name(task::Quantity::kWrench, i) + "_ref");
+  }
+  c.f_z_avg10ms = log.add("f_z_avg10ms");
+  for (int i = 0; i < 6; ++i)
+    c.wrench_estimate[i] = log.add("est_" + name(task::Quantity::kWrench, i));
+  c.contact_points = log.add("contact_points");
+  c.cop_margin = log.add("cop_margin");
+  c.tilt = log.add("tilt");
+  c.contact_moment = log.add("contact_moment");
+  c.path_error_est = log.add("path_error_est");
+  if (task.settings.scene.hole) {
+    c.depth = log.add("depth");
+    c.axis_offset = log.add("axis_offset");
+  }
+  const int n = task.robot.dof();
+  for (int j = 0; j < n; ++j) c.q.push_back(log.add("q" + std::to_string(j + 1)));
+  for (int j = 0; j < n; ++j) c.tau.push_back(log.add("tau" + std::to_string(j + 1)));
+  for (int i = 0; i < 6; ++i) c.sensor[i] = log.add("sensor_" + name(task::Quantity::kWrench, i));
+  for (int j = 0; velocity_interface && j < n; ++j) {
+    const std::string qd = "qd_cmd" + std::to_string(j + 1);
+    c.qd_cmd.push_back(log.add(qd));
+    // The robot file's speed limit as the report's band (docs/report.md: X_min, X_max).
+    const bool limited = task.robot.bodies[j].qd_max > 0;
+    c.qd_cmd_min.push_back(limited ? log.add(qd + "_min") : -1);
+    c.qd_cmd_max.push_back(limited ? log.add(qd + "_max") : -1);
+  }
+  // A redundant arm: the null-space part of the posture error (rad; docs/hybrid-control.md).
+  if (n > 6) c.posture_error = log.add("posture_error");
+  c.dls_active = log.add("dls_active");
+  c.saturated_joints = log.add("saturated_joints");
+  return c;
+}
+
 }  // namespace
+
+int HybridLogColumns::of(std::string_view quantity, bool judged) const {
+  if (const std::optional<task::AxisQuantity> a = task::parseAxisQuantity(quantity)) {
+    const int i = static_cast<int>(a->axis);
+    if (a->quantity == task::Quantity::kTwist) return twist[i];
+    return judged && i == 2 ? f_z_avg10ms : wrench[i];
+  }
+  if (quantity == "path_error") return path_error;
+  if (quantity == "tilt") return tilt;
+  if (quantity == "contact_moment") return contact_moment;
+  if (quantity == "cop_margin") return cop_margin;
+  return -1;
+}
+
+int HybridLogColumns::referenceOf(std::string_view quantity) const {
+  const std::optional<task::AxisQuantity> a = task::parseAxisQuantity(quantity);
+  if (!a) return -1;
+  const int i = static_cast<int>(a->axis);
+  return a->quantity == task::Quantity::kTwist ? twist_ref[i] : wrench_ref[i];
+}
 
 int HybridLog::add(const std::string& name) {
   names_.push_back(name);
@@ -360,55 +431,9 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   control::FaultMonitor monitor(monitor_options, dt);
   const HybridDisturbances disturbances = withTaskFaults(options.disturbances, task.faults);
 
-  // The log.
   HybridLog& log = result.log;
-  const int c_t = log.add("t");
-  result.phase_column = log.add("phase");
-  const int c_s = log.add("s");
-  const int c_s_ref = log.add("s_ref");
-  const int c_path = log.add("path_error");
-  const int c_kappa = log.add("curvature");
-  int c_twist[6], c_twist_ref[6], c_wrench[6], c_wrench_ref[6], c_est[6], c_sensor[6];
-  const char* twist_names[6] = {"v_x", "v_y", "v_z", "w_x", "w_y", "w_z"};
-  const char* wrench_names[6] = {"f_x", "f_y", "f_z", "m_x", "m_y", "m_z"};
-  for (int i = 0; i < 6; ++i) {
-    c_twist[i] = log.add(twist_names[i]);
-    c_twist_ref[i] = log.add(std::string(twist_names[i]) + "_ref");
-  }
-  for (int i = 0; i < 6; ++i) {
-    c_wrench[i] = log.add(wrench_names[i]);
-    c_wrench_ref[i] = log.add(std::string(wrench_names[i]) + "_ref");
-  }
-  const int c_fz_avg = log.add("f_z_avg10ms");
-  for (int i = 0; i < 6; ++i) c_est[i] = log.add(std::string("est_") + wrench_names[i]);
-  const int c_points = log.add("contact_points");
-  const int c_cop = log.add("cop_margin");
-  const int c_tilt = log.add("tilt");
-  const int c_moment = log.add("contact_moment");
-  const int c_lateral_est = log.add("path_error_est");
-  // Peg-in-hole: how deep the peg's base centre is below the mouth, along the axis (m).
-  // and how far its axis is from the hole's (m).
-  const int c_depth = task.settings.scene.hole ? log.add("depth") : -1;
-  const int c_axis_offset = task.settings.scene.hole ? log.add("axis_offset") : -1;
+  const HybridLogColumns& cols = result.columns = addColumns(log, task, velocity.has_value());
   const int n = task.robot.dof();
-  std::vector<int> c_q(n), c_tau(n);
-  for (int j = 0; j < n; ++j) c_q[j] = log.add("q" + std::to_string(j + 1));
-  for (int j = 0; j < n; ++j) c_tau[j] = log.add("tau" + std::to_string(j + 1));
-  for (int i = 0; i < 6; ++i) c_sensor[i] = log.add(std::string("sensor_") + wrench_names[i]);
-  std::vector<int> c_qd_cmd(velocity ? n : 0), c_qd_cmd_min(c_qd_cmd.size(), -1),
-      c_qd_cmd_max(c_qd_cmd.size(), -1);
-  for (std::size_t j = 0; j < c_qd_cmd.size(); ++j) {
-    c_qd_cmd[j] = log.add("qd_cmd" + std::to_string(j + 1));
-    // The robot file's speed limit as the report's band (docs/report.md: X_min, X_max).
-    if (task.robot.bodies[j].qd_max > 0) {
-      c_qd_cmd_min[j] = log.add("qd_cmd" + std::to_string(j + 1) + "_min");
-      c_qd_cmd_max[j] = log.add("qd_cmd" + std::to_string(j + 1) + "_max");
-    }
-  }
-  // A redundant arm: the null-space part of the posture error (rad; docs/hybrid-control.md).
-  const int c_posture = n > 6 ? log.add("posture_error") : -1;
-  const int c_dls = log.add("dls_active");
-  const int c_sat = log.add("saturated_joints");
   const int max_steps = static_cast<int>(std::ceil(settings.sim.duration / dt - 1e-9));
   log.reserve(static_cast<std::size_t>(max_steps) + 1);
 
@@ -547,49 +572,50 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
     const double t4 = cpuMicroseconds();
 
     log.beginRow();
-    log.set(c_t, t + dt);
-    log.set(result.phase_column, phases.holding() ? hold_index : phases.phaseIndex());
-    log.set(c_s, gt_point.s);
-    log.set(c_s_ref, command.follow_path ? command.s_ref : kNaN);
-    log.set(c_path, gt_point.lateral);
-    log.set(c_kappa, gt_point.curvature);
+    log.set(cols.t, t + dt);
+    log.set(cols.phase, phases.holding() ? hold_index : phases.phaseIndex());
+    log.set(cols.s, gt_point.s);
+    log.set(cols.s_ref, command.follow_path ? command.s_ref : kNaN);
+    log.set(cols.path_error, gt_point.lateral);
+    log.set(cols.curvature, gt_point.curvature);
     for (int i = 0; i < 6; ++i) {
-      log.set(c_twist[i], twist_task[i]);
-      log.set(c_wrench[i], wrench_task[i]);
+      log.set(cols.twist[i], twist_task[i]);
+      log.set(cols.wrench[i], wrench_task[i]);
       if (command.force[i]) {
-        log.set(c_wrench_ref[i], command.wrench_ref[i]);
+        log.set(cols.wrench_ref[i], command.wrench_ref[i]);
       } else {
-        log.set(c_twist_ref[i], command.twist_ref[i]);
+        log.set(cols.twist_ref[i], command.twist_ref[i]);
       }
-      log.set(c_est[i], cs.wrench_task[i]);
-      log.set(c_sensor[i], reading[i]);
+      log.set(cols.wrench_estimate[i], cs.wrench_task[i]);
+      log.set(cols.sensor[i], reading[i]);
     }
-    log.set(c_fz_avg, fz_avg);
-    log.set(c_points, contact.points);
-    log.set(c_cop, contact.points > 0 ? contact.cop_margin : kNaN);
-    log.set(c_tilt, tilt);
-    log.set(c_moment, contact.points > 0 ? std::hypot(wrench_task[3], wrench_task[4]) : kNaN);
-    log.set(c_lateral_est, cs.path_point.lateral);
-    if (c_depth >= 0) {
+    log.set(cols.f_z_avg10ms, fz_avg);
+    log.set(cols.contact_points, contact.points);
+    log.set(cols.cop_margin, contact.points > 0 ? contact.cop_margin : kNaN);
+    log.set(cols.tilt, tilt);
+    log.set(cols.contact_moment,
+            contact.points > 0 ? std::hypot(wrench_task[3], wrench_task[4]) : kNaN);
+    log.set(cols.path_error_est, cs.path_point.lateral);
+    if (cols.depth >= 0) {
       const task::SceneSettings::Hole& h = *task.settings.scene.hole;
       const Eigen::Vector3d r = T_world_payload * p_payload_base - h.center;
-      log.set(c_depth, -r.dot(h.axis));
-      log.set(c_axis_offset, (r - r.dot(h.axis) * h.axis).norm());
+      log.set(cols.depth, -r.dot(h.axis));
+      log.set(cols.axis_offset, (r - r.dot(h.axis) * h.axis).norm());
     }
     for (int j = 0; j < n; ++j) {
-      log.set(c_q[j], q[j]);
-      log.set(c_tau[j], tau[j]);
+      log.set(cols.q[j], q[j]);
+      log.set(cols.tau[j], tau[j]);
     }
-    for (std::size_t j = 0; j < c_qd_cmd.size(); ++j) {
-      log.set(c_qd_cmd[j], velocity->applied()[j]);
-      if (c_qd_cmd_max[j] >= 0) {
-        log.set(c_qd_cmd_min[j], -task.robot.bodies[j].qd_max);
-        log.set(c_qd_cmd_max[j], task.robot.bodies[j].qd_max);
+    for (std::size_t j = 0; j < cols.qd_cmd.size(); ++j) {
+      log.set(cols.qd_cmd[j], velocity->applied()[j]);
+      if (cols.qd_cmd_max[j] >= 0) {
+        log.set(cols.qd_cmd_min[j], -task.robot.bodies[j].qd_max);
+        log.set(cols.qd_cmd_max[j], task.robot.bodies[j].qd_max);
       }
     }
-    if (c_posture >= 0) log.set(c_posture, cs.posture_error);
-    log.set(c_dls, cs.dls_active ? 1 : 0);
-    log.set(c_sat, saturated);
+    if (cols.posture_error >= 0) log.set(cols.posture_error, cs.posture_error);
+    log.set(cols.dls_active, cs.dls_active ? 1 : 0);
+    log.set(cols.saturated_joints, saturated);
     if (replay && replay->due(t)) {
       kinematics::forwardKinematics(arm_world, replay_ws, q);
       replay->beginFrame(t);

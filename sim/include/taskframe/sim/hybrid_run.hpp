@@ -6,8 +6,10 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "taskframe/control/hybrid_phases.hpp"
@@ -72,6 +74,42 @@ class HybridLog {
   std::size_t row_start_ = 0;
 };
 
+/// The columns of a hybrid run's log by name (log.csv, in this order; docs/report.md): indices
+/// into the run's HybridLog, −1 for a column this run does not have. Ground truth is Bullet's,
+/// in the task frame at the true base centre's nearest path point.
+struct HybridLogColumns {
+  int t = -1;           ///< s, at the end of the step
+  int phase = -1;       ///< index into HybridRunResult::phase_names
+  int s = -1;           ///< m, arc length of the nearest path point
+  int s_ref = -1;       ///< m, the reference's (NaN while the path is not followed)
+  int path_error = -1;  ///< m, signed lateral offset from the path
+  int curvature = -1;   ///< 1/m, of the path at s
+  /// Per task axis: the true twist (m/s, rad/s) and contact wrench (N, N·m) and their references
+  /// (NaN on the other kind of axis), the controller's estimate of the contact wrench, and the
+  /// wrist sensor's reading (tool frame).
+  std::array<int, 6> twist{}, twist_ref{}, wrench{}, wrench_ref{}, wrench_estimate{}, sensor{};
+  int f_z_avg10ms = -1;     ///< N, f_z's 10 ms moving average (what the f_z targets judge)
+  int contact_points = -1;  ///< contact points with the environment
+  int cop_margin = -1;      ///< m, the centre of pressure's distance inside the support
+  int tilt = -1;            ///< rad, the payload's axis against its start
+  int contact_moment = -1;  ///< N·m, |(m_x, m_y)| (NaN without contact)
+  int path_error_est = -1;  ///< m, the controller's own path error
+  int depth = -1;           ///< m, the peg's base centre below the hole's mouth (hole only)
+  int axis_offset = -1;     ///< m, the peg's axis from the hole's (hole only)
+  std::vector<int> q, tau;  ///< per joint: rad or m, N·m or N (after saturation)
+  /// Per joint, the velocity interface only: the applied q̇* and the robot file's speed limit as
+  /// a band (−1 for a joint without one).
+  std::vector<int> qd_cmd, qd_cmd_min, qd_cmd_max;
+  int posture_error = -1;     ///< rad, the null-space posture error (redundant arms only)
+  int dls_active = -1;        ///< 1 while damped least squares acts
+  int saturated_joints = -1;  ///< joints at their torque limit
+  /// The column of a quantity that `expect:` or a coupling matrix names (v_x … m_z, or one of
+  /// task::kExpectableQuantities), −1 for any other name; `judged`: f_z's 10 ms average.
+  int of(std::string_view quantity, bool judged = false) const;
+  /// The reference column of an axis quantity (v_x … m_z), −1 for any other name.
+  int referenceOf(std::string_view quantity) const;
+};
+
 /// What the velocity interface used and how often its limits acted (summary.json
 /// `velocity_interface`; docs/hybrid-control.md, "Limits").
 struct VelocityInterfaceReport {
@@ -124,7 +162,7 @@ struct HybridRunResult {
   double logging_us = 0;            ///< mean
   Eigen::VectorXd q_start;
   HybridLog log;
-  int phase_column = -1;
+  HybridLogColumns columns;
   /// The task's faults and what became of them, then detections no injected fault explains.
   std::vector<FaultRecord> faults;
   /// Names the fault that stopped the task (safe hold or stop of the path); empty: none did.
