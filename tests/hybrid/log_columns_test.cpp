@@ -55,8 +55,9 @@ std::vector<int> namedIndices(const sim::HybridLogColumns& c) {
   return named;
 }
 
-void checkColumns(const task::HybridTask& task) {
-  const sim::HybridRunResult run = sim::runHybrid(task, shortOptions(0.05));
+/// Runs `task` for 50 ms and checks its log's names; returns the run.
+sim::HybridRunResult checkColumns(const task::HybridTask& task) {
+  sim::HybridRunResult run = sim::runHybrid(task, shortOptions(0.05));
   REQUIRE_FALSE(run.refusal);
   const sim::HybridLog& log = run.log;
   const sim::HybridLogColumns& c = run.columns;
@@ -101,6 +102,7 @@ void checkColumns(const task::HybridTask& task) {
     CHECK(header(log, c.q[j]) == joined("q", std::to_string(j + 1)));
     CHECK(header(log, c.tau[j]) == joined("tau", std::to_string(j + 1)));
   }
+  return run;
 }
 
 }  // namespace
@@ -111,8 +113,7 @@ TEST_CASE(
   SECTION("the velocity interface: q̇* and the speed limits' band") {
     task::HybridTask task = taskFromFile(taskPath("cylinder_slide_velocity.yaml"));
     task.robot.bodies[0].qd_max = 3.0;  // a band for the first joint only (rad/s)
-    checkColumns(task);
-    const sim::HybridRunResult run = sim::runHybrid(task, shortOptions(0.01));
+    const sim::HybridRunResult run = checkColumns(task);
     const sim::HybridLogColumns& c = run.columns;
     REQUIRE(c.qd_cmd.size() == 6);
     CHECK(header(run.log, c.qd_cmd[0]) == "qd_cmd1");
@@ -123,14 +124,12 @@ TEST_CASE(
   }
   SECTION("a 7-joint arm: the posture error") {
     const task::HybridTask task = taskFromFile(taskPath("panda_cylinder_slide.yaml"));
-    checkColumns(task);
-    const sim::HybridRunResult run = sim::runHybrid(task, shortOptions(0.01));
+    const sim::HybridRunResult run = checkColumns(task);
     CHECK(header(run.log, run.columns.posture_error) == "posture_error");
   }
   SECTION("the peg: depth and axis offset") {
     const task::HybridTask task = taskFromFile(taskPath("peg_in_hole.yaml"));
-    checkColumns(task);
-    const sim::HybridRunResult run = sim::runHybrid(task, shortOptions(0.01));
+    const sim::HybridRunResult run = checkColumns(task);
     CHECK(header(run.log, run.columns.depth) == "depth");
     CHECK(header(run.log, run.columns.axis_offset) == "axis_offset");
   }
