@@ -147,11 +147,9 @@ void HybridController::reset(const Eigen::VectorXd& q, const Eigen::VectorXd& qd
   estimator_.reset(sensor);
   dls_steps_ = 0;
   // The Jacobian-transpose and impedance laws' Cartesian gains act through the task inertia at
-  // the start, Λ = (J M⁻¹ Jᵀ)⁻¹ (Khatib 1987, eq. 11), diagonal in T.
-  const Matrix6d J_Minv_Jt = J_ * M_.inverse() * J_.transpose();  // 6×n M⁻¹ n×6
-  const Matrix6d lambda_world = J_Minv_Jt.inverse();
+  // the start, diagonal in T.
   const Matrix6d A = spatial::rotate6(state_.T_world_task.linear());
-  lambda0_ = (A.transpose() * lambda_world * A).diagonal();
+  lambda0_ = (A.transpose() * taskInertiaWorld() * A).diagonal();
   tau_last_finite_ = n_;  // gravity and bias: hold still
   if (!n_.allFinite()) tau_last_finite_.setZero();
 }
@@ -308,14 +306,18 @@ void HybridController::transferMotionIntegral(const Matrix6d& A, const AxisComma
     any = true;
   }
   if (!any) return;
-  // q̈* = J_o⁻¹ A a gives τ = M J_o⁻¹ A a = J_oᵀ Λ A a with Λ = (J_o M⁻¹ J_oᵀ)⁻¹ (Khatib 1987,
-  // eq. 11; for 7 joints through J̄, eq. 51): the wrench in W the held acceleration produced at
-  // this pose. What it holds, a weight error, is a wrench fixed in W; as an acceleration it would
-  // change with Λ(q) along the path. Once per phase switch, not per step.
-  const TaskJacobianTransposed Minv_Jt = M_.llt().solve(J_.transpose());
-  const Matrix6d lambda_world = (J_ * Minv_Jt).inverse();
-  wrench_held_world_.noalias() += lambda_world * (A * a_held);
+  // q̈* = J_o⁻¹ A a gives τ = M J_o⁻¹ A a = J_oᵀ Λ A a (for 7 joints through J̄, Khatib 1987,
+  // eq. 51): the wrench in W the held acceleration produced at this pose. What it holds, a weight
+  // error, is a wrench fixed in W; as an acceleration it would change with Λ(q) along the path.
+  // Once per phase switch, not per step.
+  wrench_held_world_.noalias() += taskInertiaWorld() * (A * a_held);
   integral_motion_world_ = A * integral_task;
+}
+
+Matrix6d HybridController::taskInertiaWorld() const {
+  // Λ = (J_o M⁻¹ J_oᵀ)⁻¹ (Khatib 1987, eq. 11), M⁻¹ J_oᵀ by Cholesky.
+  const TaskJacobianTransposed Minv_Jt = M_.llt().solve(J_.transpose());
+  return (J_ * Minv_Jt).inverse();
 }
 
 const JointVector& HybridController::step(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,

@@ -23,15 +23,14 @@ task::HybridTask variant(const Edits& edits, bool file_tare = false, bool file_p
     REQUIRE(at != std::string::npos);
     text.replace(at, from.size(), to);
   }
-  const std::string key = "points: [[";
-  const std::size_t a = text.find(key);
-  const std::size_t b = text.find("]]", a);
-  std::ostringstream edited;
-  if (file_path)
-    edited << text;
-  else
+  if (!file_path) {
+    const std::size_t a = text.find("points: [[");
+    const std::size_t b = text.find("]]", a);
+    std::ostringstream edited;
     edited << text.substr(0, a) << "points: " << kCornerPath << text.substr(b + 2);
-  const auto reader = yaml::Reader::fromString(edited.str(), taskFile());
+    text = edited.str();
+  }
+  const auto reader = yaml::Reader::fromString(text, taskFile());
   task::HybridTask task = task::readHybridTask(reader);
   if (!file_tare) task.phases[0].until.threshold = 0.2;  // short tare
   return task;
@@ -201,9 +200,9 @@ TEST_CASE(
     "integral held on as a wrench in W") {
   // Modelled on sample 127 of the envelope campaign (docs/hybrid-control.md, "The envelope
   // campaign"): 4 kg on a 7.8 cm base at 0.12 m/s on the file's path, the model's payload 0.4 kg
-  // and its links 10 % light. In free space the motion integral holds the missing weight; held on
-  // as an acceleration after the switch it became Λ(q) K_i ∫ e, and Λ changes along the path:
-  // f_z drifted off its reference (rms 0.14 N against the 0.07 N bound; red without
+  // light (3.6 kg) and its links 10 % light. In free space the motion integral holds the missing
+  // weight; held on as an acceleration after the switch it became Λ(q) K_i ∫ e, and Λ changes along
+  // the path: f_z drifted off its reference (rms 0.14 N against the 0.07 N bound; red without
   // HybridController::transferMotionIntegral). Held as the wrench it produced at the switch, it
   // stays what the missing weight needs.
   requireEnvelope(

@@ -129,6 +129,8 @@ class HybridController {
   /// Λ A K_i ∫ e, held constant in W from then on (docs/hybrid-control.md, "Integral action on
   /// the motion axes").
   void transferMotionIntegral(const Matrix6d& A, const AxisCommand& command);
+  /// Λ at the last kinematics() pose, W (kg, kg·m²): the task inertia of the arm with its payload.
+  Matrix6d taskInertiaWorld() const;
   /// The wrench estimate of this step, and with it the fit of the payload's mass: the force
   /// directions the contact cannot transmit (AxisCommand::untransmitted_force) in W.
   void estimateWrench(const Vector6d& sensor, const AxisCommand& command);

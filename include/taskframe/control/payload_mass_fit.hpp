@@ -15,7 +15,10 @@ class PayloadMassFit {
   /// accelerated the payload about that much, the fit stays near the model.
   static constexpr double kPrior = 10.0;
 
-  /// `model_mass` (kg, > 0): m̂. The correction never takes the mass below 10 % of it.
+  /// The fitted mass never goes below this fraction of the model's (m̂ + δm ≥ 0.1 m̂).
+  static constexpr double kMinMassFraction = 0.1;
+
+  /// `model_mass` (kg, > 0): m̂. The correction never takes the mass below kMinMassFraction of it.
   explicit PayloadMassFit(double model_mass) : model_mass_(model_mass) {}
 
   void reset() { correction_ = sum_ya_ = sum_aa_ = 0; }
