@@ -11,24 +11,26 @@ endif()
 option(TASKFRAME_WERROR "Treat warnings as errors" OFF)
 option(TASKFRAME_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TASKFRAME_BENCH "Build the benchmarks in bench/" ON)
-option(TASKFRAME_FUZZ "Build only the library and the fuzz targets in fuzz/ (clang, libFuzzer)" OFF)
+option(TASKFRAME_FUZZ "Also build the fuzz targets in fuzz/ (clang, libFuzzer; implies the sanitizers)" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(TASKFRAME_WERROR)
   add_compile_options(-Werror)
 endif()
 if(TASKFRAME_FUZZ)
-  # Coverage for libFuzzer in everything the targets link, and the sanitizers that make a
-  # memory or arithmetic error a finding.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined -g -O1)
-  add_link_options(-fsanitize=address,undefined)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "TASKFRAME_FUZZ needs clang (libFuzzer): configure with CXX=clang++-14")
+  endif()
+  # The sanitizers make a memory or arithmetic error a finding; the same build runs the suite.
+  set(TASKFRAME_SANITIZE ON)
 endif()
 if(TASKFRAME_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   # GCC 12 reports false "maybe uninitialized" warnings in libstdc++'s <regex> (pulled in by
   # Catch2) when ASan instruments it; the Release build keeps the warning.
-  add_compile_options(-Wno-maybe-uninitialized)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
   # -O1 -g1 (after the build type's flags, so they win): ASan's usual level, with line tables for
   # its reports; it compiles in 60 % of the time of -O2 -g (measured on the six largest files).
   add_compile_options(-O1 -g1)
@@ -68,8 +70,10 @@ target_include_directories(taskframe_core
 target_link_libraries(taskframe_core PUBLIC Eigen3::Eigen
                                      PRIVATE yaml-cpp Boost::headers PkgConfig::URDFDOM)
 if(TASKFRAME_FUZZ)
+  # Coverage for libFuzzer in the library the targets read with; the tests that link it run the
+  # counters too (the sanitizer runtime defines their callbacks).
+  target_compile_options(taskframe_core PRIVATE -fsanitize=fuzzer-no-link)
   add_subdirectory(fuzz)
-  return()  # the fuzz build is the library and its fuzz targets only
 endif()
 
 # Symbolic dynamics (closed forms with GiNaC), apart so that the core does not need GiNaC.

@@ -1,13 +1,11 @@
 # Fuzz targets (TASKFRAME_FUZZ=ON, clang with libFuzzer: Debian's clang-14 and libfuzzer-14-dev;
 # docs/reliability.md): one program per reader, built with AddressSanitizer and UBSan, the whole
 # library instrumented for coverage. scripts/fuzz.sh builds and runs them.
-if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-  message(FATAL_ERROR "TASKFRAME_FUZZ needs clang (libFuzzer): configure with CXX=clang++-14")
-endif()
 set(fuzz_targets robot hybrid kinematic time-scaling regulation campaign csv urdf)
 # The entry (every reader behind one function) compiled once; each program adds its target's name.
 add_library(fuzz_entry OBJECT fuzz_entry.cpp)
 target_compile_definitions(fuzz_entry PRIVATE TASKFRAME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(fuzz_entry PRIVATE -fsanitize=fuzzer-no-link)
 target_link_libraries(fuzz_entry PUBLIC taskframe_core yaml-cpp)  # the entry reads YAML
 foreach(target ${fuzz_targets})
   string(REPLACE "-" "_" name ${target})

@@ -7,7 +7,7 @@
 # suite replays that folder). Runs as many targets at a time as there are cores; prints
 # executions and coverage per target.
 #   bash scripts/fuzz.sh [SECONDS] [TARGET ...]     (targets: robot hybrid kinematic time-scaling
-#                                                    regulation campaign csv)
+#                                                    regulation campaign csv urdf)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-600}
@@ -15,22 +15,16 @@ shift || true
 targets=("$@")
 ((${#targets[@]})) || targets=(robot hybrid kinematic time-scaling regulation campaign csv urdf)
 
-need=()
-for p in clang-14 libfuzzer-14-dev libclang-rt-14-dev; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || need+=("$p")
-done
-if ((${#need[@]})); then
-  sudo_cmd=()
-  [[ $(id -u) -eq 0 ]] || sudo_cmd=(sudo)
-  "${sudo_cmd[@]}" apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${need[@]}"
-fi
-bash scripts/setup.sh --packages-only  # the library's own packages
+TASKFRAME_FUZZ=ON bash scripts/setup.sh --packages-only  # the library's packages, clang-14, libFuzzer
 
+# FUZZ_BUILD_DIR: a build of its own (default), or the sanitizer build when that one was configured
+# with TASKFRAME_FUZZ=ON and these options (.ci/run): then nothing is compiled again.
 build=${FUZZ_BUILD_DIR:-build-fuzz}
 CXX=clang++-14 cmake -S . -B "$build" -DTASKFRAME_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUILD_SHARED_LIBS=OFF \
   -DTASKFRAME_WERROR=ON >/dev/null
-cmake --build "$build" --parallel "$(nproc)"
+programs=()
+for t in "${targets[@]}"; do programs+=("fuzz_${t//-/_}"); done
+cmake --build "$build" --parallel "$(nproc)" --target "${programs[@]}"
 
 # The dictionary: YAML's syntax and every property name of the schemas (they are the keys).
 dict=$build/yaml.dict

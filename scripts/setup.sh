@@ -3,7 +3,8 @@
 # (`--packages-only`: installs, does not build).
 # Environment: BUILD_DIR (default build), BUILD_TYPE (default Release), TASKFRAME_WERROR (ON/OFF),
 # TASKFRAME_SANITIZE (ON/OFF: AddressSanitizer + UndefinedBehaviorSanitizer), TASKFRAME_BENCH
-# (ON/OFF: the benchmarks in bench/), TASKFRAME_SHARED (ON/OFF: shared libraries, default ON).
+# (ON/OFF: the benchmarks in bench/), TASKFRAME_SHARED (ON/OFF: shared libraries, default ON),
+# TASKFRAME_FUZZ (ON/OFF: also the fuzz targets, with clang-14 and libFuzzer; the sanitizers on).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -18,6 +19,8 @@ packages=(cmake g++ make pkg-config libeigen3-dev libbullet-dev libbullet-extras
   slurm-wlm munge)  # the campaign tests' one-node Slurm cluster (tests/campaign/slurm_cluster.sh)
 # The run report page is bundled with Node.js and npm; Debian's only when there is no node.
 command -v node >/dev/null || packages+=(nodejs npm)
+fuzz=${TASKFRAME_FUZZ:-OFF}
+[[ $fuzz == ON ]] && packages+=(clang-14 libfuzzer-14-dev libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -44,7 +47,9 @@ fi
 
 [[ ${1:-} == --packages-only ]] && exit 0
 build_dir=${BUILD_DIR:-build}
+[[ $fuzz == ON ]] && export CXX=${CXX:-clang++-14}  # libFuzzer is clang's
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}" \
   -DTASKFRAME_WERROR="${TASKFRAME_WERROR:-OFF}" -DTASKFRAME_SANITIZE="${TASKFRAME_SANITIZE:-OFF}" \
-  -DTASKFRAME_BENCH="${TASKFRAME_BENCH:-ON}" -DBUILD_SHARED_LIBS="${TASKFRAME_SHARED:-ON}" >/dev/null
+  -DTASKFRAME_BENCH="${TASKFRAME_BENCH:-ON}" -DBUILD_SHARED_LIBS="${TASKFRAME_SHARED:-ON}" \
+  -DTASKFRAME_FUZZ="$fuzz" >/dev/null
 cmake --build "$build_dir" --parallel "$(nproc)"

@@ -63,11 +63,38 @@ void rightSolveLower(const Factor& factor, Rhs& Y) {
   }
 }
 
-/// Y := Y A⁻¹ for A = L Lᵀ factorized by `llt`.
-template <typename Llt, typename Rhs>
-void choleskyRightSolveInPlace(const Llt& llt, Rhs& Y) {
-  rightSolveLowerTransposed(llt.matrixLLT(), Y);
-  rightSolveLower(llt.matrixLLT(), Y);
+/// Y := Y A⁻¹ for A = L Lᵀ, L in the lower triangle of `factor`.
+template <typename Factor, typename Rhs>
+void choleskyRightSolveInPlace(const Factor& factor, Rhs& Y) {
+  rightSolveLowerTransposed(factor, Y);
+  rightSolveLower(factor, Y);
+}
+
+/// A = L Lᵀ: L in the lower triangle of A (n×n symmetric, n ≤ 7; the strict upper triangle is
+/// left as it was). Cholesky–Crout, column by column (Golub & Van Loan, Matrix Computations,
+/// §4.2.5), with the operations and the order of Eigen's LLT below 32 × 32
+/// (Cholesky/LLT.h, llt_inplace::unblocked): L_kk = √(a_kk − Σ_j L_kj²), then
+/// L_ik = (a_ik − Σ_j L_ij L_kj) / L_kk, every sum over j < k in increasing j, so that L is
+/// Eigen's to the bit; without the dynamic-size blocks and the matrix-vector kernel that it runs
+/// them through, nor the L1 norm that LLT::compute also takes (for rcond(), unused here). Returns
+/// false, L unfinished, where A is not positive definite.
+template <typename Matrix>
+bool choleskyInPlace(Matrix& A) {
+  const int n = static_cast<int>(A.rows());
+  for (int k = 0; k < n; ++k) {
+    double squares = 0;
+    for (int j = 0; j < k; ++j) squares += A(k, j) * A(k, j);
+    const double pivot = A(k, k) - squares;
+    if (!(pivot > 0)) return false;
+    const double L_kk = std::sqrt(pivot);
+    A(k, k) = L_kk;
+    for (int i = k + 1; i < n; ++i) {
+      double products = 0;
+      for (int j = 0; j < k; ++j) products += A(i, j) * A(k, j);
+      A(i, k) = (A(i, k) - products) / L_kk;
+    }
+  }
+  return true;
 }
 
 }  // namespace
@@ -111,60 +138,72 @@ void JacobianSolver::solve(const spatial::Matrix6d& J, const spatial::Vector6d& 
 RedundantJacobianSolver::RedundantJacobianSolver(int dof)
     : dof_(dof),
       J_(ArmJacobian::Zero()),
+      L_M_(ArmMatrix::Identity()),
       Minv_Jt_(ArmJacobianTransposed::Zero()),
       J_bar_(TaskJacobianTransposed::Zero(dof, 6)),
-      lambda_(spatial::Matrix6d::Identity()),
-      scratch_(JointVector::Zero(dof)) {
+      lambda_(spatial::Matrix6d::Identity()) {
   singular_vector_.setConstant(1.0 / std::sqrt(6.0));
 }
 
 void RedundantJacobianSolver::compute(const TaskJacobian& J, const JointMatrix& M,
                                       double lambda_max) {
   J_ = J;
-  llt_M_.compute(M);
+  // M = L Lᵀ: positive definite for a physical model (a failed factorization leaves a factor
+  // that is not one, as Eigen's LLT would).
+  L_M_ = M;
+  choleskyInPlace(L_M_);
   ArmJacobian J_Minv = J_;
-  choleskyRightSolveInPlace(llt_M_, J_Minv);  // J M⁻¹
-  Minv_Jt_ = J_Minv.transpose();              // M⁻¹ Jᵀ (M symmetric)
+  choleskyRightSolveInPlace(L_M_, J_Minv);  // J M⁻¹
+  Minv_Jt_ = J_Minv.transpose();            // M⁻¹ Jᵀ (M symmetric)
   // Λ⁻¹ = J M⁻¹ Jᵀ (Khatib 1987, eq. 51).
   spatial::Matrix6d lambda_inv;
   lambda_inv.noalias() = J_ * Minv_Jt_;
-  // σ_min(J)² = λ_min(J Jᵀ), by one warm-started inverse power iteration per call on (J Jᵀ)⁻¹
-  // (Golub & Van Loan, Matrix Computations, §7.6.1); near the threshold the exact eigenvalue.
-  spatial::Matrix6d JJt;
-  JJt.noalias() = J_ * J_.transpose();
-  llt_JJt_.compute(JJt);
-  const spatial::Vector6d u = llt_JJt_.solve(singular_vector_);
-  const double u_norm = u.norm();
-  double sigma = std::isfinite(u_norm) && u_norm > 0 ? std::sqrt(1.0 / u_norm) : 0.0;
-  if (sigma > 0 && u.allFinite()) singular_vector_ = u / u_norm;
-  if (sigma < 2.0 * JacobianSolver::kDlsThreshold) {
-    const Eigen::SelfAdjointEigenSolver<spatial::Matrix6d> eig(JJt, Eigen::EigenvaluesOnly);
-    sigma = std::sqrt(std::max(0.0, eig.eigenvalues()[0]));
-  }
-  sigma_min_ = sigma;
-  dls_active_ = sigma < JacobianSolver::kDlsThreshold;
+  sigma_min_ = sigmaMinOf(J_);
+  dls_active_ = sigma_min_ < JacobianSolver::kDlsThreshold;
   if (dls_active_) {
     // Damped least squares in the inertia metric: Λ = (J M⁻¹ Jᵀ + λ² μ I)⁻¹, μ = tr(M⁻¹)/n,
-    // λ² = λ_max² (1 − (σ/ε)²) (Chiaverini 1997).
-    const double ratio = sigma / JacobianSolver::kDlsThreshold;
+    // λ² = λ_max² (1 − (σ/ε)²) (Chiaverini 1997); tr(M⁻¹) = ‖L⁻¹‖²_F.
+    const double ratio = sigma_min_ / JacobianSolver::kDlsThreshold;
     const double lambda2 = lambda_max * lambda_max * (1.0 - ratio * ratio);
-    double trace_Minv = 0;
-    for (int j = 0; j < dof_; ++j) {
-      scratch_.setZero();
-      scratch_[j] = 1.0;
-      llt_M_.solveInPlace(scratch_);
-      trace_Minv += scratch_[j];
-    }
-    lambda_inv.diagonal().array() += lambda2 * trace_Minv / dof_;
+    ArmMatrix L_inv = ArmMatrix::Identity();
+    L_M_.triangularView<Eigen::Lower>().solveInPlace(L_inv);
+    lambda_inv.diagonal().array() += lambda2 * L_inv.squaredNorm() / dof_;
   }
-  llt_JJt_.compute(lambda_inv);
+  // Λ⁻¹ = L Lᵀ in place (damped near singularities, so positive definite).
+  choleskyInPlace(lambda_inv);
   // Λ = I (Λ⁻¹)⁻¹, solved by rows: what the column-wise solve (LLT::solve(I)) leaves in (i, j)
   // lands in (j, i). Λ is symmetric up to round-off; the transpose keeps that rounding.
   spatial::Matrix6d lambda_transposed = spatial::Matrix6d::Identity();
-  choleskyRightSolveInPlace(llt_JJt_, lambda_transposed);
+  choleskyRightSolveInPlace(lambda_inv, lambda_transposed);
   lambda_ = lambda_transposed.transpose();
   // J̄ = M⁻¹ Jᵀ Λ (Khatib 1987, eq. 52).
   J_bar_.noalias() = Minv_Jt_ * lambda_;
+}
+
+double RedundantJacobianSolver::sigmaMinOf(const ArmJacobian& J) {
+  // σ_min(J)² = λ_min(J Jᵀ), by one warm-started inverse power iteration per call on (J Jᵀ)⁻¹
+  // (Golub & Van Loan, Matrix Computations, §7.6.1); near the threshold, or where J Jᵀ is
+  // singular, the exact eigenvalue. J Jᵀ's lower triangle only: all the factorization reads.
+  spatial::Matrix6d JJt;
+  for (int j = 0; j < 6; ++j)
+    for (int i = j; i < 6; ++i) JJt(i, j) = J.row(i).dot(J.row(j));
+  double sigma = 0;
+  if (choleskyInPlace(JJt)) {
+    spatial::Vector6d u = JJt.triangularView<Eigen::Lower>().solve(singular_vector_);
+    JJt.triangularView<Eigen::Lower>().transpose().solveInPlace(u);
+    const double u_norm = u.norm();
+    if (std::isfinite(u_norm) && u_norm > 0) {
+      sigma = std::sqrt(1.0 / u_norm);
+      singular_vector_ = u / u_norm;
+    }
+  }
+  if (sigma < 2.0 * JacobianSolver::kDlsThreshold) {
+    spatial::Matrix6d JJt_full;
+    JJt_full.noalias() = J * J.transpose();
+    const Eigen::SelfAdjointEigenSolver<spatial::Matrix6d> eig(JJt_full, Eigen::EigenvaluesOnly);
+    sigma = std::sqrt(std::max(0.0, eig.eigenvalues()[0]));
+  }
+  return sigma;
 }
 
 void RedundantJacobianSolver::solve(const spatial::Vector6d& b, const JointVector& qdd_null,

@@ -264,6 +264,43 @@ TEST_CASE("7 joints: J̄ and Λ are those of Eigen's Cholesky solves, to the bit
   CHECK(checked >= 40);  // random J: rarely within the damping region
 }
 
+TEST_CASE("7 joints: near a singularity Λ is damped in the inertia metric, by tr(M⁻¹)/n") {
+  // J = U Σ Vᵀ with σ_min = ε/2 (inside the damping region): Λ must be
+  // (J M⁻¹ Jᵀ + λ² μ I)⁻¹, λ² = λ_max² (1 − (σ/ε)²), μ = tr(M⁻¹)/7, here from M's LU inverse
+  // and the SVD's σ_min, independent of the solver's Cholesky factors and power iteration.
+  std::mt19937 rng(16);
+  std::uniform_real_distribution<double> u(-1, 1);
+  control::RedundantJacobianSolver solver(7);
+  constexpr double kEpsilon = control::JacobianSolver::kDlsThreshold;
+  const double lambda_max = 0.05;
+  for (int trial = 0; trial < 10; ++trial) {
+    Eigen::Matrix<double, 7, 7> A;
+    Eigen::Matrix<double, 6, 7> random_J;
+    for (int i = 0; i < A.size(); ++i) A.data()[i] = u(rng);
+    for (int i = 0; i < random_J.size(); ++i) random_J.data()[i] = u(rng);
+    const Eigen::JacobiSVD<Eigen::Matrix<double, 6, 7>> svd(
+        random_J, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Eigen::Matrix<double, 6, 7> Sigma = Eigen::Matrix<double, 6, 7>::Zero();
+    Sigma.diagonal() = svd.singularValues();
+    const double sigma = 0.5 * kEpsilon;
+    Sigma(5, 5) = sigma;
+    const control::TaskJacobian J = svd.matrixU() * Sigma * svd.matrixV().transpose();
+    const control::JointMatrix M = A * A.transpose() + 0.1 * control::JointMatrix::Identity(7, 7);
+    solver.compute(J, M, lambda_max);
+    REQUIRE(solver.dampedActive());
+    CHECK(solver.sigmaMin() == Approx(sigma).epsilon(1e-9));
+    const control::JointMatrix M_inv = M.lu().inverse();
+    const double lambda2 =
+        lambda_max * lambda_max * (1.0 - (sigma / kEpsilon) * (sigma / kEpsilon));
+    spatial::Matrix6d lambda_inv = J * M_inv * J.transpose();
+    lambda_inv.diagonal().array() += lambda2 * M_inv.trace() / 7.0;
+    const spatial::Matrix6d lambda = lambda_inv.lu().inverse();
+    INFO("trial " << trial);
+    CHECK((solver.taskInertia() - lambda).norm() <= 1e-9 * lambda.norm());
+    CHECK((solver.inverse() - M_inv * J.transpose() * lambda).norm() <= 1e-9 * lambda.norm());
+  }
+}
+
 TEST_CASE("7 joints: the step allocates nothing") {
   const task::HybridTask task = hybrid_test::taskFromFile(pandaTaskFile());
   control::HybridController c(task.robot, Eigen::Isometry3d::Identity(),

@@ -86,15 +86,16 @@ class RedundantJacobianSolver {
   using ArmJacobian = Eigen::Matrix<double, 6, kMaxJoints>;
   using ArmJacobianTransposed = Eigen::Matrix<double, kMaxJoints, 6>;
 
+  /// σ_min(J), warm-starting from and updating singular_vector_.
+  double sigmaMinOf(const ArmJacobian& J);
+
   int dof_;
   ArmJacobian J_;
-  Eigen::LLT<ArmMatrix> llt_M_;
+  ArmMatrix L_M_;  // M = L Lᵀ, L in the lower triangle
   ArmJacobianTransposed Minv_Jt_;
   TaskJacobianTransposed J_bar_;
   spatial::Matrix6d lambda_;
-  Eigen::LLT<spatial::Matrix6d> llt_JJt_;
   spatial::Vector6d singular_vector_;  // left singular vector estimate of σ_min(J)
-  JointVector scratch_;
   double sigma_min_ = 0;
   bool dls_active_ = false;
 };
