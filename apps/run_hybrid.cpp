@@ -227,6 +227,12 @@ Json hybridSummary(const task::HybridTask& task, const sim::HybridRunResult& run
   Json dls = Json::object();
   dls["active_steps"] = static_cast<double>(run.dls_steps);
   s["dls"] = dls;
+  if (!run.velocity) {
+    Json mass = Json::object();
+    mass["model"] = run.payload_mass_model;
+    mass["identified"] = run.payload_mass_identified;
+    s["payload_mass"] = mass;
+  }
   Json sat = Json::object();
   sat["steps"] = static_cast<double>(run.saturated_steps);
   Json per = Json(Json::Array{});
@@ -305,6 +311,9 @@ void printHybridTable(const task::HybridTask& task, const sim::HybridRunResult& 
   }
   std::printf("damped least squares active: %ld steps; torque saturation: %ld steps\n",
               run.dls_steps, run.saturated_steps);
+  if (!run.velocity)
+    std::printf("payload mass: model %.3f kg, identified %.3f kg at the end\n",
+                run.payload_mass_model, run.payload_mass_identified);
   if (run.velocity) {
     const sim::VelocityInterfaceReport& v = *run.velocity;
     std::printf(

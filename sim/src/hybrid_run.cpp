@@ -129,6 +129,7 @@ HybridLogColumns addColumns(HybridLog& log, const task::HybridTask& task, bool v
   c.tilt = log.add("tilt");
   c.contact_moment = log.add("contact_moment");
   c.path_error_est = log.add("path_error_est");
+  if (!velocity_interface) c.payload_mass = log.add("payload_mass");
   if (task.settings.scene.hole) {
     c.depth = log.add("depth");
     c.axis_offset = log.add("axis_offset");
@@ -596,6 +597,7 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
     log.set(cols.contact_moment,
             contact.points > 0 ? std::hypot(wrench_task[3], wrench_task[4]) : kNaN);
     log.set(cols.path_error_est, cs.path_point.lateral);
+    if (cols.payload_mass >= 0) log.set(cols.payload_mass, cs.payload_mass);
     if (cols.depth >= 0) {
       const task::SceneSettings::Hole& h = *task.settings.scene.hole;
       const Eigen::Vector3d r = T_world_payload * p_payload_base - h.center;
@@ -657,6 +659,10 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   result.completed = !result.diverged && result.collision_link < 0 &&
                      (phases.finished() || result.contact_lost || step >= max_steps);
   result.dls_steps = velocity ? velocity->controller().dlsSteps() : controller.dlsSteps();
+  if (!velocity) {
+    result.payload_mass_model = model_payload.inertial.mass;
+    result.payload_mass_identified = controller.state().payload_mass;
+  }
   if (velocity) result.velocity = velocity->report();
   result.faults = faultRecords(task.faults, monitor, result.contact_lost_at, result.fault_stop);
   result.wall_time = std::chrono::duration<double>(loop_end - loop_start).count();

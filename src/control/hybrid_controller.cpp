@@ -141,6 +141,7 @@ void HybridController::reset(const Eigen::VectorXd& q, const Eigen::VectorXd& qd
   wrench_held_world_.setZero();
   force_axes_prev_ = {};
   mass_fit_.reset();
+  state_.payload_mass = mass_fit_.mass();
   estimator_.setMassCorrection(0);
   accel_command_world_.setZero();
   accel_com_untransmitted_world_.setZero();
@@ -330,6 +331,7 @@ const JointVector& HybridController::step(const Eigen::VectorXd& q, const Eigen:
   // Contact wrench estimate F̂: tared, payload-compensated, low-pass filtered (in W, then to T).
   estimateAcceleration(qd);
   estimateWrench(sensor, command);
+  state_.payload_mass = mass_fit_.mass();
   state_.wrench_task_raw.noalias() = A.transpose() * estimator_.wrenchWorldRaw();
   state_.wrench_task.noalias() = A.transpose() * estimator_.wrenchWorld();
 

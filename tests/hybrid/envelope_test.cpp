@@ -124,6 +124,35 @@ TEST_CASE("a controller model 2x lighter than the plant's payload: no drop at th
   CHECK(v.met);
 }
 
+TEST_CASE("the controller identifies the plant's payload mass along the slide") {
+  // The plant carries 0.8 kg, the controller's model 0.4 kg (the corner path: two straight
+  // segments and a blended corner). Along the frictionless plane the contact transmits no force, so
+  // the estimate's residual there is the model's mass error times the payload's acceleration
+  // (PayloadMassFit): the identified mass must move from the model's to the plant's. The fit's
+  // prior (δm = 0 worth (1 m/s²)² × 10 samples) shrinks it by S / (S + prior), S = Σ |P a|²
+  // over the accelerating samples: the slide ends with ≥ 80 % of the error identified,
+  // and no sample may take the mass past the plant's by more than 2 %.
+  const task::HybridTask task =
+      variant({{"sim: {", "controller: {model: {payload: {mass: 0.4}}}\nsim: {"}});
+  const double m_plant = task.settings.scene.payload.mass, m_model = 0.4;
+  REQUIRE(m_plant == 0.8);
+  const sim::HybridRunResult run = sim::runHybrid(task, shortOptions(-1));
+  const sim::HybridLogColumns& c = run.columns;
+  REQUIRE(c.payload_mass >= 0);
+  REQUIRE(run.log.rows() > 0);
+  const std::size_t last = run.log.rows() - 1;
+  const double identified = run.log.at(last, c.payload_mass);
+  double highest = 0;
+  for (std::size_t r = 0; r < run.log.rows(); ++r)
+    highest = std::max(highest, run.log.at(r, c.payload_mass));
+  CHECK(run.log.at(0, c.payload_mass) == m_model);  // the model's until the contact
+  INFO("identified " << identified << " kg, highest " << highest << " kg");
+  CHECK(identified - m_model >= 0.8 * (m_plant - m_model));
+  CHECK(highest <= 1.02 * m_plant);
+  CHECK(run.payload_mass_model == m_model);  // what summary.json reports
+  CHECK(run.payload_mass_identified == identified);
+}
+
 TEST_CASE("without the motion integral the payload drops at the tare switch") {
   // The control experiment of the test above: motion.ki = 0.
   const task::HybridTask task = variant(

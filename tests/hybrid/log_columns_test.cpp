@@ -44,6 +44,7 @@ std::vector<int> namedIndices(const sim::HybridLogColumns& c) {
                           c.tilt,        c.contact_moment,  c.path_error_est,
                           c.depth,       c.axis_offset,     c.posture_error,
                           c.dls_active,  c.saturated_joints};
+  all.push_back(c.payload_mass);  // torque-law runs only
   for (const auto* axes :
        {&c.twist, &c.twist_ref, &c.wrench, &c.wrench_ref, &c.wrench_estimate, &c.sensor})
     all.insert(all.end(), axes->begin(), axes->end());

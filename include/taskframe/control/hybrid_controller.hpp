@@ -57,6 +57,9 @@ struct ControllerState {
   /// rad: ‖(I − J̄ J_o)(q_rest − q)‖, the part of the posture error that the null-space posture
   /// task can remove (7 joints; 0 for 6).
   double posture_error = 0;
+  /// kg, the payload's mass the controller uses: its model's, plus what it has identified in
+  /// contact (PayloadMassFit; the decoupled law on a frictionless plane).
+  double payload_mass = 0;
   bool saturated = false;  ///< τ exceeded a joint's tau_max (the integrators held this step)
   bool finite = true;      ///< false when a NaN or Inf appeared (the runner stops)
 };

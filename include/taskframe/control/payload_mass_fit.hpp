@@ -31,6 +31,8 @@ class PayloadMassFit {
 
   /// δm = m − m̂ as fitted so far (kg).
   double correction() const { return correction_; }
+  /// m̂ + δm: the payload's mass as identified so far (kg).
+  double mass() const { return model_mass_ + correction_; }
 
  private:
   double model_mass_;

@@ -94,6 +94,9 @@ struct HybridLogColumns {
   int tilt = -1;            ///< rad, the payload's axis against its start
   int contact_moment = -1;  ///< N·m, |(m_x, m_y)| (NaN without contact)
   int path_error_est = -1;  ///< m, the controller's own path error
+  /// kg, the payload's mass as the torque-law controller identifies it (its model's at first;
+  /// not in velocity-interface runs)
+  int payload_mass = -1;
   int depth = -1;           ///< m, the peg's base centre below the hole's mouth (hole only)
   int axis_offset = -1;     ///< m, the peg's axis from the hole's (hole only)
   std::vector<int> q, tau;  ///< per joint: rad or m, N·m or N (after saturation)
@@ -147,6 +150,9 @@ struct HybridRunResult {
   int collision_link = -1;       ///< the arm's body that touched the environment (the run stopped)
   double collision_at = -1;      ///< s
   long dls_steps = 0;
+  /// kg, the payload's mass in the controller's model and as it identified it by the run's end
+  /// (torque law; 0 in velocity-interface runs).
+  double payload_mass_model = 0, payload_mass_identified = 0;
   long saturated_steps = 0;
   std::vector<long> saturated_per_joint;
   std::optional<VelocityInterfaceReport> velocity;  ///< interface velocity only
