@@ -1,6 +1,7 @@
 # Fuzz targets (TASKFRAME_FUZZ=ON, clang with libFuzzer: Debian's clang-14 and libfuzzer-14-dev;
-# docs/reliability.md): one program per reader, built with AddressSanitizer and UBSan, the whole
-# library instrumented for coverage. scripts/fuzz.sh builds and runs them.
+# docs/reliability.md): one program per reader, in the sanitizer build (AddressSanitizer and
+# UBSan), the core library and the entry instrumented for coverage. scripts/fuzz.sh builds and
+# runs them; CI builds them with its sanitizer suite.
 set(fuzz_targets robot hybrid kinematic time-scaling regulation campaign csv urdf)
 # The entry (every reader behind one function) compiled once; each program adds its target's name.
 add_library(fuzz_entry OBJECT fuzz_entry.cpp)
