@@ -160,12 +160,17 @@ int checkHybrid(const yaml::Reader& reader) {
 
   if (t.path) {
     const task::Path& p = *t.path;
+    const task::SpeedProfile& sp = t.path_speed;
     std::cout << "\npath: " << pathType(p.type()) << ", " << p.segments().size()
               << " segment(s), length " << formatNumber(p.length()) << " m, speed "
-              << formatNumber(t.path_speed.speed) << " m/s"
-              << (t.path_speed.accel > 0 ? ", accel " + formatNumber(t.path_speed.accel) + " m/s²"
-                                         : std::string(", speed step"))
-              << ", traversed in " << formatNumber(t.path_speed.duration()) << " s\n";
+              << formatNumber(sp.speed()) << " m/s"
+              << (sp.accel() > 0 ? ", accel " + formatNumber(sp.accel()) + " m/s²"
+                                 : std::string(", speed step"));
+    // Where a curve holds the speed under the cruise speed (ṡ² |κ| ≤ accel), say so.
+    if (sp.curveSpeed() < sp.speed()) {
+      std::cout << " (slowest curve " << formatNumber(sp.curveSpeed()) << " m/s: v² |κ| <= accel)";
+    }
+    std::cout << ", traversed in " << formatNumber(sp.duration()) << " s\n";
   }
 
   std::cout << "\nphases:\n";

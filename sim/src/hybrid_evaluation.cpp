@@ -137,7 +137,7 @@ HybridEvaluation evaluateHybrid(const task::HybridTask& task, const HybridRunRes
   ev.path_error_max = path.max;
   ev.path_error_rms = path.rms();
   ev.contact_moment_rms = moment.rms();
-  ev.v_x_relative_rms_straight = task.path_speed.speed > 0 ? vx.rms() / task.path_speed.speed : 0;
+  ev.v_x_relative_rms_straight = task.path_speed.speed() > 0 ? vx.rms() / task.path_speed.speed() : 0;
 
   // The task's own expectations.
   for (const task::Expectation& e : task.expect) {

@@ -243,7 +243,7 @@ control::WrenchBox forceReferenceBox(const task::HybridTask& task,
       const task::ArtificialConstraint& a = phase.artificial[i];
       if (a.quantity != task::Quantity::kWrench) continue;
       double lo = 0, hi = 0;
-      a.reference.range(task.settings.sim.duration, 0, task.path_speed.speed, lo, hi);
+      a.reference.range(task.settings.sim.duration, 0, task.path_speed.speed(), lo, hi);
       if (lo < box.lo[i] || hi > box.hi[i]) marks[i] = a.mark;
       box.lo[i] = std::min(box.lo[i], lo);
       box.hi[i] = std::max(box.hi[i], hi);

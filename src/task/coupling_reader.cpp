@@ -68,7 +68,7 @@ CouplingRequest readCouplingRequest(const yaml::Reader& r, const YAML::Node& nod
       double lo = 0, hi = 0;
       const double horizon =
           phase.nominal_duration > 0 ? phase.nominal_duration : task.settings.sim.duration;
-      a.reference.range(horizon, 0, task.path_speed.speed, lo, hi);
+      a.reference.range(horizon, 0, task.path_speed.speed(), lo, hi);
       if (hi + step >= 0) {
         r.fail(kv.second, "coupling step f_z = " + str(step) + " N takes the normal force to " +
                               str(hi + step) +

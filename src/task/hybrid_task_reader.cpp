@@ -139,9 +139,10 @@ Path readPath(const Reader& r, const YAML::Node& node, SpeedProfile& speed) {
   } catch (const std::invalid_argument& e) {
     r.fail(node, std::string("path: ") + e.what());
   }
-  speed.speed = r.positive(r.require(node, "speed", "path"), "path speed");
-  if (auto a = r.optional(node, "accel")) speed.accel = r.positive(*a, "path accel");
-  speed.length = path.length();
+  const double v = r.positive(r.require(node, "speed", "path"), "path speed");
+  double a = 0;
+  if (auto n = r.optional(node, "accel")) a = r.positive(*n, "path accel");
+  speed = SpeedProfile(v, a, path);
   return path;
 }
 
@@ -936,7 +937,7 @@ HybridTask readHybridTask(const Reader& r) {
   ctx.horizon = task.settings.sim.duration;
   if (task.contact.type == ContactType::kFaceOnPlane)
     ctx.support_radius = task.settings.scene.payload.radius;
-  ctx.path_speed_max = task.path_speed.speed;
+  ctx.path_speed_max = task.path_speed.speed();
   std::array<bool, kAxisCount> written{};
   task.artificial = readArtificial(r, r.require(constraints, "artificial", "constraints"),
                                    task.natural, ctx, nullptr, written);

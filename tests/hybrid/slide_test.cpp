@@ -44,7 +44,7 @@ TEST_CASE("slide through a corner meets the issue's targets on the physics groun
   // PD alone would hold the corner with a lateral error of v² κ / k_p (the steady state of
   // ë + k_d ė + k_p e = v² κ): 0.05² · (1/0.03) / 400 = 0.21 mm; with it the error must be far
   // below that.
-  const double v = task.path_speed.speed, kappa = 1.0 / 0.03;
+  const double v = task.path_speed.speed(), kappa = 1.0 / 0.03;
   const double kp = task.settings.controller.motion_kp[1];
   CHECK(ev.path_error_max <= 0.25 * v * v * kappa / kp);
   CHECK(art("v_y").rms_error <= 1e-3);

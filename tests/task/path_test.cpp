@@ -12,7 +12,6 @@
 using Eigen::Vector2d;
 using taskframe::task::Path;
 using taskframe::task::PathPoint;
-using taskframe::task::SpeedProfile;
 
 namespace {
 constexpr double kPi = std::numbers::pi;
@@ -180,22 +179,4 @@ TEST_CASE("Closest-point and evaluation queries do not allocate") {
   }
   CHECK(taskframe::test::allocationCount() == before);
   CHECK(std::isfinite(sum));
-}
-
-TEST_CASE("Speed profile: trapezoid reaches the path end at its duration") {
-  // Closed form: t_a = v/a, T = L/v + v/a; s(T) = L; ṡ integrates to s.
-  const SpeedProfile p{0.05, 0.25, 0.4};
-  CHECK(p.duration() == Approx(0.4 / 0.05 + 0.05 / 0.25).epsilon(1e-14));
-  CHECK(p.progress(p.duration()) == Approx(0.4).epsilon(1e-14));
-  double s = 0;
-  const double dt = 1e-5;
-  for (double t = 0; t < p.duration(); t += dt) s += dt * p.speedAt(t + dt / 2);
-  CHECK(s == Approx(0.4).epsilon(1e-6));
-  CHECK(p.speedAt(1.0) == 0.05);
-  CHECK(p.accelAt(0.1) == 0.25);
-  // Too short to reach the speed: triangular, peak √(aL).
-  const SpeedProfile tri{1.0, 0.5, 0.02};
-  CHECK(tri.duration() == Approx(2 * std::sqrt(0.02 / 0.5)).epsilon(1e-12));
-  // A speed step (accel 0): T = L/v.
-  CHECK(SpeedProfile{0.05, 0, 0.4}.duration() == Approx(8.0).epsilon(1e-14));
 }

@@ -80,18 +80,4 @@ class Path {
   std::vector<PathSegment> segments_;
 };
 
-/// Nominal progress along the path: trapezoidal speed profile from rest to `speed` with
-/// acceleration `accel` (∞ when 0: a speed step), decelerating to rest at the path's end.
-struct SpeedProfile {
-  double speed = 0;   ///< m/s, > 0
-  double accel = 0;   ///< m/s², 0 = instantaneous
-  double length = 0;  ///< m
-
-  double duration() const;
-  /// s(t), ṡ(t), s̈(t) for t ≥ 0 (t past the end: s = length, ṡ = 0).
-  double progress(double t) const;
-  double speedAt(double t) const;
-  double accelAt(double t) const;
-};
-
 }  // namespace taskframe::task
