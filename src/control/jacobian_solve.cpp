@@ -19,7 +19,10 @@ namespace {
 // for doubles, max(mr, nr) = 4, without FMA); inside a panel each solved unknown is multiplied by
 // the pivot's reciprocal and subtracted from the panel's later ones (backward: a dot product with
 // them); the unknowns past the panel get the panel's contribution summed first, then subtracted.
-// Allocation-free.
+// Allocation-free. The outer loops here and in choleskyInPlace are unrolled by the compiler
+// (`#pragma GCC unroll 7`: n ≤ kMaxJoints = 7 is known at compile time, so the inner loops'
+// bounds become constants and they unroll too): at n ≤ 7 the counters and the triangular bounds
+// cost more than the arithmetic. Unrolling keeps every operation and its order.
 constexpr int kPanelRows = 4;
 
 /// An m-vector of the right-hand sides (one column of Y).
@@ -30,6 +33,7 @@ using RhsColumn = Eigen::Matrix<double, Rhs::RowsAtCompileTime, 1, 0, Rhs::MaxRo
 template <typename Factor, typename Rhs>
 void rightSolveLowerTransposed(const Factor& factor, Rhs& Y) {
   const int n = static_cast<int>(factor.rows());
+#pragma GCC unroll 7  // fully (n ≤ 7): see the note above kPanelRows
   for (int p0 = 0; p0 < n; p0 += kPanelRows) {
     const int p1 = std::min(p0 + kPanelRows, n);  // this panel: unknowns p0 .. p1 − 1
     for (int i = p0; i < p1; ++i) {
@@ -48,6 +52,7 @@ void rightSolveLowerTransposed(const Factor& factor, Rhs& Y) {
 template <typename Factor, typename Rhs>
 void rightSolveLower(const Factor& factor, Rhs& Y) {
   const int n = static_cast<int>(factor.rows());
+#pragma GCC unroll 7  // fully (n ≤ 7): see the note above kPanelRows
   for (int p1 = n; p1 > 0; p1 -= kPanelRows) {
     const int p0 = std::max(p1 - kPanelRows, 0);  // this panel: unknowns p0 .. p1 − 1
     for (int i = p1 - 1; i >= p0; --i) {
@@ -81,6 +86,7 @@ void choleskyRightSolveInPlace(const Factor& factor, Rhs& Y) {
 template <typename Matrix>
 bool choleskyInPlace(Matrix& A) {
   const int n = static_cast<int>(A.rows());
+#pragma GCC unroll 7  // fully (n ≤ 7): see the note above kPanelRows
   for (int k = 0; k < n; ++k) {
     double squares = 0;
     for (int j = 0; j < k; ++j) squares += A(k, j) * A(k, j);

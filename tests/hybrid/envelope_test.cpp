@@ -242,3 +242,32 @@ TEST_CASE(
        {"sim: {", "controller: {model: {payload: {mass: 3.6}, link_mass_scale: 0.9}}\nsim: {"}},
       true);
 }
+
+TEST_CASE(
+    "a heavy payload on a narrow base: the rocking after the touch dies out within the settling") {
+  // Modelled on sample 210 of the envelope campaign (docs/hybrid-control.md, "Default gains"):
+  // 2 kg on a 1.5 cm base pressed at −5.92 N (the support holds |f_z| r = 0.089 N·m), gripped at
+  // its top face. The touch puts the base on its rim; the force axes' damping −K_vf V_T is what
+  // brings it back flat. With the motion axes' K_d = 3 ω_m = 75/s the rocking is gone before the
+  // 0.3 s of settling end (f_z max 0.03 N); with the former 40/s it still rocks then (0.64 N
+  // against the 0.59 N bound: the test below).
+  const Edits edits = {
+      {"f_z: -10", "f_z: -5.92"},
+      {"radius: 0.04, height: 0.12, mass: 0.8", "radius: 0.015, height: 0.059, mass: 2.0"},
+      {"grasp: {xyz: [0, 0, 0.06], rpy: [3.141592653589793, 0, 0]}", "grasp: top-face"}};
+  REQUIRE(variant(edits).settings.controller.force_kd[3] == 75.0);
+  requireEnvelope(edits);
+}
+
+TEST_CASE("with the force axes' former damping (40/s) the heavy payload still rocks at 0.3 s") {
+  // The control experiment of the test above: the same task with controller.force.kd = 40.
+  const task::HybridTask task =
+      variant({{"f_z: -10", "f_z: -5.92"},
+               {"radius: 0.04, height: 0.12, mass: 0.8", "radius: 0.015, height: 0.059, mass: 2.0"},
+               {"grasp: {xyz: [0, 0, 0.06], rpy: [3.141592653589793, 0, 0]}", "grasp: top-face"},
+               {"sim: {", "controller: {force: {kd: 40}}\nsim: {"}});
+  const sim::HybridRunResult run = sim::runHybrid(task, shortOptions(-1));
+  const Verdict v = envelopeTargets(task, run);
+  INFO(v.why);
+  CHECK_FALSE(v.met);
+}

@@ -187,8 +187,15 @@ struct ControllerSettings {
   Vector6d force_ki = Vector6d::Constant(20.0);  ///< 1/s, on force axes
   /// 1/s, on force axes: a_T = −K_vf V_T there (Khatib 1987, §5: the force-controlled
   /// directions get velocity damping), zero on a rigid contact, it damps a payload that rocks on
-  /// its rim or a compliant contact.
-  Vector6d force_kd = Vector6d::Constant(40.0);
+  /// its rim or a compliant contact. Defaults (docs/hybrid-control.md, "Default gains"): on the
+  /// rotations the motion axes' K_d = 3 ω_m (the rocking of a base on its rim dies out at the
+  /// motion loop's rate); on the translations 40/s (more slows the arm through a lost grip, which
+  /// is how a slip is detected).
+  static constexpr double kForceTranslationDamping = 40.0;  ///< 1/s
+  Vector6d force_kd =
+      (Vector6d() << kForceTranslationDamping, kForceTranslationDamping, kForceTranslationDamping,
+       3 * kMotionBandwidth, 3 * kMotionBandwidth, 3 * kMotionBandwidth)
+          .finished();
   /// |∫ (F_d − F̂) dt| is clamped to this (N·s, N·m·s), per axis: the anti-windup limit.
   Vector6d force_windup = Vector6d::Constant(2.0);
   double force_filter_hz = 50.0;  ///< cutoff of the first-order low-pass on the estimated wrench
