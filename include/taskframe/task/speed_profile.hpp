@@ -14,11 +14,14 @@ namespace taskframe::task {
 /// over intervals of constant curvature bound: the forward and backward passes of time-optimal
 /// scaling along a path for a point mass (Bobrow, Dubowsky & Gibson 1985; Biagiotti &
 /// Melchiorri, Trajectory Planning for Automatic Machines and Robots, 2008, §3.2 for each
-/// interval's trapezoid). On lines and arcs the braking is done on the straight before a curve,
-/// so the acceleration's magnitude is ≤ accel everywhere; on a spline, whose curvature varies
-/// along each piece, each of its two components is (the magnitude ≤ √2 accel).
-/// `accel` = 0 means speed steps (an infinite acceleration): the speed is `speed` along the whole
-/// path, curves included. Built once; the queries allocate nothing and never throw.
+/// interval's trapezoid). Each component of the acceleration is within `accel`; the braking
+/// for a curve is done on the straight before it, so where a curve is taken at its limit the
+/// acceleration is purely normal. Where the speed changes on a curve (a circle started from rest,
+/// a blend reached below its limit) both components act and the magnitude is ≤ √2 accel. On a
+/// spline κ varies along each piece: each 1/64 of a piece is held to the largest |κ| of five of
+/// its points. `accel` = 0 means speed steps (an infinite acceleration): the speed is `speed`
+/// along the whole path, curves included. Built once; the queries allocate nothing and never
+/// throw.
 class SpeedProfile {
  public:
   /// Nothing to traverse: duration 0, at rest.
