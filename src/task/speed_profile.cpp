@@ -20,10 +20,15 @@ SpeedProfile::SpeedProfile(double speed, double accel, double length)
 
 SpeedProfile::SpeedProfile(double speed, double accel, const Path& path)
     : speed_(speed), accel_(accel), length_(path.length()) {
+  // Speed steps: no curve limits to find.
+  if (accel <= 0) {
+    plan({{length_, speed}});
+    return;
+  }
   // The speed a curvature κ allows: ṡ² |κ| ≤ accel.
   auto limit = [&](double kappa) {
     const double k = std::abs(kappa);
-    return accel > 0 && k > 0 ? std::min(speed, std::sqrt(accel / k)) : speed;
+    return k > 0 ? std::min(speed, std::sqrt(accel / k)) : speed;
   };
   std::vector<Interval> intervals;
   auto add = [&](double length, double v_max) {

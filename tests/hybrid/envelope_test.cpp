@@ -243,6 +243,12 @@ TEST_CASE(
       true);
 }
 
+/// Sample 210's payload and force on tasks/cylinder_slide.yaml (the two tests below).
+const Edits kHeavyNarrowBase = {
+    {"f_z: -10", "f_z: -5.92"},
+    {"radius: 0.04, height: 0.12, mass: 0.8", "radius: 0.015, height: 0.059, mass: 2.0"},
+    {"grasp: {xyz: [0, 0, 0.06], rpy: [3.141592653589793, 0, 0]}", "grasp: top-face"}};
+
 TEST_CASE(
     "a heavy payload on a narrow base: the rocking after the touch dies out within the settling") {
   // Modelled on sample 210 of the envelope campaign (docs/hybrid-control.md, "Default gains"):
@@ -251,21 +257,15 @@ TEST_CASE(
   // brings it back flat. With the motion axes' K_d = 3 ω_m = 75/s the rocking is gone before the
   // 0.3 s of settling end (f_z max 0.03 N); with the former 40/s it still rocks then (0.64 N
   // against the 0.59 N bound: the test below).
-  const Edits edits = {
-      {"f_z: -10", "f_z: -5.92"},
-      {"radius: 0.04, height: 0.12, mass: 0.8", "radius: 0.015, height: 0.059, mass: 2.0"},
-      {"grasp: {xyz: [0, 0, 0.06], rpy: [3.141592653589793, 0, 0]}", "grasp: top-face"}};
-  REQUIRE(variant(edits).settings.controller.force_kd[3] == 75.0);
-  requireEnvelope(edits);
+  REQUIRE(variant(kHeavyNarrowBase).settings.controller.force_kd[3] == 75.0);
+  requireEnvelope(kHeavyNarrowBase);
 }
 
 TEST_CASE("with the force axes' former damping (40/s) the heavy payload still rocks at 0.3 s") {
   // The control experiment of the test above: the same task with controller.force.kd = 40.
-  const task::HybridTask task =
-      variant({{"f_z: -10", "f_z: -5.92"},
-               {"radius: 0.04, height: 0.12, mass: 0.8", "radius: 0.015, height: 0.059, mass: 2.0"},
-               {"grasp: {xyz: [0, 0, 0.06], rpy: [3.141592653589793, 0, 0]}", "grasp: top-face"},
-               {"sim: {", "controller: {force: {kd: 40}}\nsim: {"}});
+  Edits edits = kHeavyNarrowBase;
+  edits.push_back({"sim: {", "controller: {force: {kd: 40}}\nsim: {"});
+  const task::HybridTask task = variant(edits);
   const sim::HybridRunResult run = sim::runHybrid(task, shortOptions(-1));
   const Verdict v = envelopeTargets(task, run);
   INFO(v.why);
