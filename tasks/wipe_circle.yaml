@@ -6,7 +6,9 @@
 # also transmits tangential force (Coulomb: f_t = mu |f_z| against the slip while sliding), so the
 # contact implies nothing on x, y and rz; this file treats f_x = f_y = m_z = 0 as the natural
 # constraints of the frictionless idealisation, and the friction force (4.5 N along x, measured)
-# as a disturbance on the motion axes, which the motion loop's integral rejects.
+# as a disturbance on the motion axes: the controller feeds it forward from Coulomb's law with
+# contact.friction, the commanded normal force and centre of pressure, and the motion loop's
+# integral rejects what that model misses.
 # Artificial: v_x = path speed, v_y = 0 (stay on the circle), f_z = -15 N (constant wiping force),
 # m_x = m_y = 0 (keep the pad flat), w_z = 0 (do not spin the pad).
 kind: hybrid

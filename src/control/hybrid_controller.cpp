@@ -19,6 +19,8 @@ constexpr double kPathWindow = 0.05;
 /// contact is at most this multiple of the commanded one plus the floor (m/s²).
 constexpr double kFitTracking = 2.0;
 constexpr double kFitTrackingFloor = 0.1;
+/// m/s: the friction feed-forward's regularization of the sliding speed.
+constexpr double kSlipSpeed = 1e-3;
 
 Eigen::Matrix3d expSo3(const Eigen::Vector3d& w) {
   const double angle = w.norm();
@@ -45,6 +47,7 @@ HybridController::HybridController(const model::RobotModel& robot,
       last_(model_.dof() - 1),
       dof_(model_.dof()),
       estimator_(payload, model_.gravity, dt, gains.force_filter_hz, gains.disturbance_filter_hz),
+      friction_alpha_(lowPassAlpha(dt, gains.disturbance_filter_hz)),
       redundant_solver_(std::clamp(model_.dof(), 1, kMaxJoints)),
       mass_fit_(payload.inertial.mass) {
   if (dof_ < 6 || dof_ > kMaxJoints) {
@@ -145,6 +148,8 @@ void HybridController::reset(const Eigen::VectorXd& q, const Eigen::VectorXd& qd
   estimator_.setMassCorrection(0);
   accel_command_world_.setZero();
   accel_com_untransmitted_world_.setZero();
+  friction_filtered_world_.setZero();
+  friction_prev_world_.setZero();
   estimator_.reset(sensor);
   dls_steps_ = 0;
   // The Jacobian-transpose and impedance laws' Cartesian gains act through the task inertia at
@@ -253,11 +258,18 @@ void HybridController::decoupledTorque(const Eigen::VectorXd& q, const Eigen::Ve
   // the off-diagonal terms of J_o M⁻¹ J_oᵀ. Forces only: on the rotational axes the estimate's
   // noise would drive the wrist's small inertia. The estimate has its own low-pass
   // (disturbance_filter_hz), a trade of rejection speed against noise (docs/hybrid-control.md).
-  Vector6d wrench_task = state_.wrench_command;
+  // The friction model F_μ acts at once; the compensation's filter then acts on what the model
+  // misses, F_μ(k) + LPF(F̂(k) − F_μ(k − 1)): the reading at step k is the contact's response to
+  // the command of step k − 1, so the model enters the same low-pass (in W, as F̂) a step late.
+  const Vector6d friction_task = frictionFeedForward(command);
+  friction_filtered_world_ += friction_alpha_ * (friction_prev_world_ - friction_filtered_world_);
+  friction_prev_world_.noalias() = R_wt * friction_task.head<3>();
+  Vector6d wrench_task = state_.wrench_command + friction_task;  // F* is 0 on the motion axes
   if (command.in_contact && gains_.disturbance_compensation) {
-    const Eigen::Vector3d force_task = R_wt.transpose() * estimator_.disturbanceForceWorld();
+    const Eigen::Vector3d force_task =
+        R_wt.transpose() * (estimator_.disturbanceForceWorld() - friction_filtered_world_);
     for (int i = 0; i < 3; ++i)
-      if (!command.force[i]) wrench_task[i] = force_task[i];
+      if (!command.force[i]) wrench_task[i] += force_task[i];
   }
   tau_.noalias() = M_ * qdd_;
   tau_ += n_;
@@ -267,6 +279,28 @@ void HybridController::decoupledTorque(const Eigen::VectorXd& q, const Eigen::Ve
   wrench_world.head<3>() += f_mass;
   wrench_world.tail<3>() += (estimator_.comWorld(motion_) - motion_.p_world_o).cross(f_mass);
   tau_.noalias() += J_.transpose() * wrench_world;
+}
+
+Vector6d HybridController::frictionFeedForward(const AxisCommand& command) const {
+  // Coulomb sliding friction of a base translating on the plane, the payload's wrench on it in T
+  // (z the normal): F_t = μ f_n v_t / |v_t|, f_n = −F*_z the commanded normal force, acting at
+  // the centre of pressure of the commanded moments, r_c = (−m*_y, m*_x) / F*_z (a normal force
+  // f_z at r has the moment r × f_z e_z), so m_z = x_c F_y − y_c F_x. |v_t| is regularized by
+  // kSlipSpeed: at rest the friction has no direction (stiction is left to the motion loop).
+  Vector6d friction = Vector6d::Zero();
+  const Vector6d& F = state_.wrench_command;
+  if (!gains_.friction_feedforward || !(command.friction > 0) || !command.force[2] || !(F[2] < 0))
+    return friction;
+  const Vector6d& V = state_.twist_task;
+  const double scale = command.friction * -F[2] / std::hypot(V[0], V[1], kSlipSpeed);
+  const double f_x = scale * V[0];
+  const double f_y = scale * V[1];
+  const double x_c = command.force[4] ? -F[4] / F[2] : 0.0;
+  const double y_c = command.force[3] ? F[3] / F[2] : 0.0;
+  if (!command.force[0]) friction[0] = f_x;
+  if (!command.force[1]) friction[1] = f_y;
+  if (!command.force[5]) friction[5] = x_c * f_y - y_c * f_x;
+  return friction;
 }
 
 void HybridController::estimateWrench(const Vector6d& sensor, const AxisCommand& command) {

@@ -121,6 +121,8 @@ const AxisCommand& HybridPhases::update(double t, HybridController& controller) 
   command_.in_contact = phase.in_contact;
   for (int i = 0; i < 3; ++i)
     command_.untransmitted_force[i] = phase.in_contact && untransmitted_force_[i];
+  command_.friction =
+      phase.in_contact && task::isPlaneContact(task_.contact.type) ? task_.contact.friction : 0.0;
   for (int i = 0; i < 6; ++i) {
     const task::ArtificialConstraint& a = phase.artificial[i];
     const double value = a.reference.value(tp, path_speed) + (phase.in_contact ? offset_[i] : 0.0);

@@ -186,8 +186,8 @@ ControllerSettings readController(const yaml::Reader& r, const YAML::Node& node)
   ControllerSettings c;
   r.expectKeys(node, "controller",
                {"law", "motion", "force", "force_filter_hz", "dls_damping",
-                "disturbance_compensation", "disturbance_filter_hz", "model", "interface", "rate",
-                "servo_delay", "admittance", "posture"});
+                "disturbance_compensation", "disturbance_filter_hz", "friction_feedforward",
+                "model", "interface", "rate", "servo_delay", "admittance", "posture"});
   if (auto v = r.optional(node, "law")) {
     if (v->IsScalar() && v->Scalar() == "raibert-craig") {
       r.fail(*v,
@@ -229,6 +229,8 @@ ControllerSettings readController(const yaml::Reader& r, const YAML::Node& node)
     c.disturbance_compensation = r.boolean(*v, "disturbance_compensation");
   if (auto v = r.optional(node, "disturbance_filter_hz"))
     c.disturbance_filter_hz = r.positive(*v, "disturbance_filter_hz");
+  if (auto v = r.optional(node, "friction_feedforward"))
+    c.friction_feedforward = r.boolean(*v, "friction_feedforward");
   if (auto v = r.optional(node, "model")) readModel(r, *v, c);
   if (auto p = r.optional(node, "posture")) {
     // The null-space posture task of a 7-joint arm (a 6-joint arm refuses it: readHybridTask).

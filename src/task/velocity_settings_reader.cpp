@@ -111,6 +111,18 @@ void checkVelocityInterface(const yaml::Reader& r, const YAML::Node& root,
       }
     }
   }
+  if (c.law != ControllerSettings::Law::kDecoupled) {
+    // What only the decoupled torque law does (docs/hybrid-control.md).
+    for (const char* key :
+         {"disturbance_compensation", "disturbance_filter_hz", "friction_feedforward"}) {
+      if (r.optional(*controller, key)) {
+        std::ostringstream m;
+        m << "controller " << key << " belongs to law decoupled (this task's law is "
+          << lawName(c.law) << ")";
+        r.fail(r.keyNode(*controller, key), m.str());
+      }
+    }
+  }
   if (auto v = r.optional(*controller, "rate")) {
     // The controller runs every m-th physics step: m = 1 / (rate·dt) must be a whole number ≥ 1.
     const double m = 1.0 / (*c.rate * s.sim.dt);

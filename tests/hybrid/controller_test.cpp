@@ -153,3 +153,117 @@ TEST_CASE("near the wrist singularity the joint acceleration is the damped least
   const Eigen::VectorXd qdd_exact = J.fullPivLu().solve(b);
   CHECK(qdd_exact.norm() > 3 * qdd.norm());
 }
+
+TEST_CASE("the friction feed-forward is Coulomb's friction summed over the base") {
+  // With the contact's μ the decoupled law adds J_oᵀ A F_μ (docs/hybrid-control.md, "Friction
+  // feed-forward"). Oracle: a ring of points on the base under the linear pressure that gives the
+  // commanded F*_z, m*_x, m*_y, each point's force μ p_i along the sliding direction (the
+  // payload's on the plane), summed into a force and a moment about o_T — not the closed form's
+  // centre of pressure. The sliding speed is regularized, |v| / hypot(|v|, 1 mm/s).
+  const task::HybridTask task = hybrid_test::taskWithPath("");
+  const task::ControllerSettings& gains = task.settings.controller;
+  control::HybridController with(task.robot, Eigen::Isometry3d::Identity(), payloadOf(task), gains,
+                                 task.task_frame, nullptr, 0.001);
+  control::HybridController without(task.robot, Eigen::Isometry3d::Identity(), payloadOf(task),
+                                    gains, task.task_frame, nullptr, 0.001);
+  const Eigen::VectorXd q = someQ();
+  Eigen::VectorXd qd(6);
+  qd << 0.1, -0.2, 0.15, 0.05, -0.1, 0.2;
+  control::AxisCommand command;
+  command.in_contact = true;
+  command.force = {false, false, true, true, true, false};
+  command.wrench_ref << 0, 0, -15, 0.02, -0.01, 0;
+  const control::Vector6d zero = control::Vector6d::Zero();
+  with.reset(q, qd, zero);
+  without.reset(q, qd, zero);
+  const control::JointVector tau_without = without.step(q, qd, zero, command);
+  command.friction = 0.3;
+  const control::JointVector tau_with = with.step(q, qd, zero, command);
+
+  const control::Vector6d F = with.state().wrench_command;
+  const control::Vector6d V = with.state().twist_task;
+  REQUIRE(F[2] < 0);
+  const double f_n = -F[2];
+  const Eigen::Vector2d v(V[0], V[1]);
+  const Eigen::Vector2d direction = v / std::hypot(v.norm(), 1e-3);
+  constexpr int kPoints = 360;
+  constexpr double kRing = 0.03;                          // m: any ring gives the same sums
+  const double alpha = 2 * F[4] / (f_n * kRing * kRing);  // Σ x_i p_i = m*_y
+  const double beta = -2 * F[3] / (f_n * kRing * kRing);  // Σ y_i p_i = −m*_x
+  control::Vector6d friction = control::Vector6d::Zero();
+  for (int i = 0; i < kPoints; ++i) {
+    const double angle = 2 * 3.14159265358979323846 * i / kPoints;
+    const double x = kRing * std::cos(angle), y = kRing * std::sin(angle);
+    const double p = f_n / kPoints * (1 + alpha * x + beta * y);
+    const Eigen::Vector2d f = 0.3 * p * direction;
+    friction[0] += f.x();
+    friction[1] += f.y();
+    friction[5] += x * f.y() - y * f.x();
+  }
+  INFO("friction (T) " << friction.transpose());
+  CHECK(std::abs(friction[5]) > 1e-3);  // N·m: the pressure's offset gives a moment about z
+  model::Workspace ws(with.model());
+  const Eigen::Vector3d p_link = model::toolPointInLastLink(
+      with.model(), payloadOf(task).T_tool_payload * payloadOf(task).p_payload_origin);
+  const Eigen::MatrixXd J = kinematics::pointJacobian(with.model(), ws, q, 5, p_link);
+  const control::Vector6d friction_world =
+      spatial::rotate6(with.state().T_world_task.linear()) * friction;
+  const Eigen::VectorXd expected = J.transpose() * friction_world;
+  CHECK(((tau_with - tau_without) - expected).norm() <= 1e-9 * expected.norm());
+}
+
+TEST_CASE("compensating friction: a reading equal to the model a step late adds nothing") {
+  // F_μ(k) + LPF(F̂(k) − F_μ(k − 1)) (docs/hybrid-control.md, "Friction feed-forward"): where the
+  // sensor reads exactly the model's friction of the previous step's command, the compensated law
+  // commands what the feed-forward alone does, also right after the normal force steps. Without
+  // the step's lag (LPF(F̂(k) − F_μ(k))) the two part at the step.
+  const task::HybridTask task = hybrid_test::taskWithPath("");
+  task::ControllerSettings gains = task.settings.controller;
+  control::HybridController feedforward(task.robot, Eigen::Isometry3d::Identity(), payloadOf(task),
+                                        gains, task.task_frame, nullptr, 0.001);
+  gains.disturbance_compensation = true;
+  control::HybridController compensated(task.robot, Eigen::Isometry3d::Identity(), payloadOf(task),
+                                        gains, task.task_frame, nullptr, 0.001);
+  const Eigen::VectorXd q = someQ();
+  Eigen::VectorXd qd(6);
+  qd << 0.1, -0.2, 0.15, 0.05, -0.1, 0.2;  // held: the payload's motion is the same every step
+  control::Vector6d reading = control::Vector6d::Zero();
+  feedforward.reset(q, qd, reading);
+  compensated.reset(q, qd, reading);
+  // Free space first, until the estimator's filters forget the reset.
+  const control::AxisCommand free_space;
+  for (int k = 0; k < 300; ++k) {
+    feedforward.step(q, qd, reading, free_space);
+    compensated.step(q, qd, reading, free_space);
+    reading = compensated.estimator().freeSensorReading(compensated.payloadMotion());
+  }
+  control::AxisCommand command;
+  command.in_contact = true;
+  command.force = {false, false, true, true, true, false};
+  command.wrench_ref << 0, 0, -15, 0.02, -0.01, 0;
+  command.friction = 0.3;
+  const control::Vector6d free_reading = reading;
+  double largest = 0, largest_friction = 0;
+  for (int k = 0; k < 60; ++k) {
+    if (k == 30) command.wrench_ref[2] = -17;  // the friction steps by μ · 2 N
+    const control::JointVector tau_ff = feedforward.step(q, qd, reading, command);
+    const control::JointVector tau_comp = compensated.step(q, qd, reading, command);
+    largest = std::max(largest, (tau_comp - tau_ff).norm() / tau_ff.norm());
+    // The next reading: the contact force of this step's friction model at o_T (Coulomb,
+    // μ f_n v̂, closed form) on top of the free payload's reading.
+    const control::ControllerState& s = feedforward.state();
+    const double f_n = -s.wrench_command[2];
+    const Eigen::Vector2d v = s.twist_task.head<2>();
+    const Eigen::Vector2d f_t = 0.3 * f_n * v / std::hypot(v.norm(), 1e-3);
+    const Eigen::Vector3d F_world = s.T_world_task.linear() * Eigen::Vector3d(f_t.x(), f_t.y(), 0);
+    largest_friction = std::max(largest_friction, F_world.norm());
+    const Eigen::Matrix3d R_wt = s.T_world_tool.linear();
+    const Eigen::Vector3d r = s.T_world_task.translation() - s.T_world_tool.translation();
+    reading = free_reading;
+    reading.head<3>() -= R_wt.transpose() * F_world;
+    reading.tail<3>() -= R_wt.transpose() * r.cross(F_world);
+  }
+  INFO("largest relative difference of τ " << largest);
+  CHECK(largest_friction > 4);  // N
+  CHECK(largest <= 1e-9);
+}

@@ -3,6 +3,7 @@
 // contact phase in turn, normalized by each row's own step response, on a plant whose contact
 // solve is converged. Where the matrix falls with the solver's iterations alone, the coupling
 // is the plant's solve, not the law's.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <sstream>
 
@@ -14,16 +15,17 @@ using namespace taskframe;
 namespace {
 
 /// tasks/`name` with `iterations` Bullet solver iterations and a `coupling:` section stepping
-/// `steps` in `phase`, `after` s into it, observed for `observe` s; its matrix as `taskframe run`
-/// measures it.
+/// `steps` in `phase`, `after` s into it, observed for `observe` s, and the `extra` edits; its
+/// matrix as `taskframe run` measures it.
 sim::CouplingMatrix couplingOf(const std::string& name, int iterations, const std::string& phase,
-                               const std::string& steps, double after = 0.6, double observe = 0.4) {
+                               const std::string& steps, double after = 0.6, double observe = 0.4,
+                               scene_test::Edits extra = {}) {
   std::ostringstream scene, coupling;
   scene << "scene:\n  solver_iterations: " << iterations << "\n";
   coupling << "coupling: {phase: " << phase << ", after: " << after << ", observe: " << observe
            << ", steps: {" << steps << "}, max: 0.05}\nexpect:";
-  task::HybridTask task =
-      scene_test::editedTask(name, {{"scene:\n", scene.str()}, {"expect:", coupling.str()}});
+  extra.insert(extra.begin(), {{"scene:\n", scene.str()}, {"expect:", coupling.str()}});
+  task::HybridTask task = scene_test::editedTask(name, extra);
   REQUIRE(task.coupling);
   REQUIRE(task.settings.scene.solver_iterations == iterations);
   REQUIRE(task.coupling->phase == phase);
@@ -73,4 +75,28 @@ TEST_CASE("crank: the coupling matrix is within 5 % on a converged plant", "[rel
   const sim::CouplingMatrix coarse = couplingOf("turn_crank.yaml", 300, "turn", steps, 0.5, 0.3);
   INFO("at 300 iterations: " << 100 * coarse.max_off_diagonal << " %");
   CHECK(coarse.max_off_diagonal > 3 * converged.max_off_diagonal);
+}
+
+TEST_CASE(
+    "wipe (mu = 0.3): with the friction fed forward the coupling matrix is within 5 % on a "
+    "converged plant, without it the f_z step's friction reaches m_y",
+    "[release-only]") {
+  // tasks/wipe_circle.yaml. The f_z step raises the friction μ Δf_z = 0.6 N at once; fed forward
+  // from the commanded normal force and centre of pressure (docs/hybrid-control.md, "Friction
+  // feed-forward") it is cancelled in the same step. Measured: the largest entry 6.6 % at 100
+  // iterations, 5.4 % at 300, 1.7 % at 1000 (v_y after the v_x step, the same at every count:
+  // the law's own path following); without the feed-forward m_y after the f_z step is 261 % at
+  // 100 and at 1000 (the law's, not the plant's).
+  const std::string steps = "v_x: 0.01, v_y: 0.002, f_z: -2.0, m_x: 0.02, m_y: 0.02, w_z: 0.02";
+  show(couplingOf("wipe_circle.yaml", 1000, "wipe", steps));
+  const sim::CouplingMatrix without =
+      couplingOf("wipe_circle.yaml", 100, "wipe", steps, 0.6, 0.4,
+                 {{"sim:", "controller: {friction_feedforward: false}\nsim:"}});
+  const auto at = [&](const std::string& q) {
+    return std::find(without.quantities.begin(), without.quantities.end(), q) -
+           without.quantities.begin();
+  };
+  INFO("without the feed-forward, m_y after the f_z step: "
+       << 100 * without.normalized(at("m_y"), at("f_z")) << " %");
+  CHECK(without.normalized(at("m_y"), at("f_z")) > 1.0);
 }

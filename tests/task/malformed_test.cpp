@@ -403,6 +403,10 @@ TEST_CASE("Malformed hybrid tasks give the exact message at LINE:COL") {
        "11:0: error: controller law 'pid' is not one of: decoupled, jacobian-transpose, "
        "impedance, admittance",
        "pid"},
+      {"controller: the friction feed-forward not a boolean",
+       {{11, "controller: {friction_feedforward: sometimes}"}},
+       "11:0: error: friction_feedforward must be true or false, not 'sometimes'",
+       "sometimes"},
       {"controller: disturbance compensation not a boolean",
        {{11, "controller: {disturbance_compensation: maybe}"}},
        "11:0: error: disturbance_compensation must be true or false, not 'maybe'",

@@ -112,6 +112,23 @@ TEST_CASE("velocity-interface keys on the torque interface are refused") {
           "belongs to interface velocity");
 }
 
+TEST_CASE("the decoupled law's keys under another law are refused") {
+  // disturbance compensation and the friction feed-forward are terms of the decoupled torque law.
+  refused(variant("comp-admittance", kController,
+                  "controller: {interface: velocity, rate: 500, disturbance_compensation: true}"),
+          controllerLine(),
+          "disturbance_compensation belongs to law decoupled \\(this task's law is "
+          "admittance\\)");
+  refused(variant("ff-admittance", kController,
+                  "controller: {interface: velocity, friction_feedforward: false}"),
+          controllerLine(), "friction_feedforward belongs to law decoupled");
+  refused(variant("filter-impedance", kController,
+                  "controller: {law: impedance, disturbance_filter_hz: 10}"),
+          controllerLine(),
+          "disturbance_filter_hz belongs to law decoupled \\(this task's law is "
+          "impedance\\)");
+}
+
 TEST_CASE("a servo delay out of range and a damping without stiffness are refused") {
   refused(variant("delay", kController, "controller: {interface: velocity, servo_delay: 11}"),
           controllerLine(), "servo_delay must be in 0..10");

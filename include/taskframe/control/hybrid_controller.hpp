@@ -125,6 +125,9 @@ class HybridController {
   void updateMotionErrors(const AxisCommand& command);
   /// τ of the decoupled law: q̈* from b = A a_T + Ȧ V_T − J̇_o q̇ (square or redundant solve),
   /// τ = M q̈* + n + J_oᵀ A F.
+  /// The contact's Coulomb friction on the motion axes (T, the payload's wrench on the plane; zero
+  /// on the force axes and without friction or friction_feedforward).
+  Vector6d frictionFeedForward(const AxisCommand& command) const;
   void decoupledTorque(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Matrix6d& A,
                        const Vector6d& a_task, const AxisCommand& command);
   /// The decoupled law's bumpless transfer: on the axes that became force-controlled this step,
@@ -163,6 +166,9 @@ class HybridController {
   Vector6d jdot_qdot_;
   PayloadMotion motion_;
   WrenchEstimator estimator_;
+  double friction_alpha_;  // the disturbance filter's smoothing factor, for the friction model
+  Eigen::Vector3d friction_prev_world_ = Eigen::Vector3d::Zero();      // F_μ, last step, N, W
+  Eigen::Vector3d friction_filtered_world_ = Eigen::Vector3d::Zero();  // F_μ(k − 1) through it
   JointVector n_, qdd_, qdd_prev_, qd_prev_, tau_;
   JacobianSolver solver_;  // J_o⁻¹ with damped least squares near singularities (6 joints)
   RedundantJacobianSolver redundant_solver_;  // J̄ and the null-space solve (7 joints)

@@ -32,6 +32,10 @@ struct AxisCommand {
   /// leaves what it finds there out of the contact moment and fits the payload's mass from it
   /// (docs/hybrid-control.md, "The natural constraints in the estimate").
   std::array<bool, 3> untransmitted_force{};
+  /// In contact on a plane (its normal T's z): the contact model's Coulomb coefficient μ. Where
+  /// it is > 0 the decoupled law feeds the sliding friction forward (docs/hybrid-control.md,
+  /// "Friction feed-forward").
+  double friction = 0;
 };
 
 /// Force axes: F* = F_d + K_P (F_d − F̂) + K_I ∫ (F_d − F̂) dt with the integral clamped to

@@ -216,6 +216,11 @@ struct ControllerSettings {
   bool disturbance_compensation = false;
   /// Cutoff (Hz) of the first-order low-pass on the force that disturbance_compensation cancels.
   double disturbance_filter_hz = 20.0;
+  /// On a plane contact with friction (`contact.friction` μ > 0): the decoupled law feeds the
+  /// Coulomb friction of the sliding base forward, from the commanded normal force and centre of
+  /// pressure (docs/hybrid-control.md, "Friction feed-forward"); with disturbance_compensation
+  /// the measurement's filter then acts on what the model misses only.
+  bool friction_feedforward = true;
   /// `controller.model.payload`: the payload as the controller's model has it, when it differs
   /// from the plant's `scene.payload` (robustness tests). Unset fields follow scene.payload.
   /// Each property is given either as a value or relative to the plant's (a campaign draws the

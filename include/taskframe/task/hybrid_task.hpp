@@ -25,8 +25,8 @@
 #include "taskframe/task/faults.hpp"
 #include "taskframe/task/hybrid_settings.hpp"
 #include "taskframe/task/path.hpp"
-#include "taskframe/task/speed_profile.hpp"
 #include "taskframe/task/reference.hpp"
+#include "taskframe/task/speed_profile.hpp"
 #include "taskframe/yaml/spec_error.hpp"
 
 namespace taskframe::task {
