@@ -662,6 +662,7 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   if (!velocity) {
     result.payload_mass_model = model_payload.inertial.mass;
     result.payload_mass_identified = controller.state().payload_mass;
+    result.payload_mass_weight = controller.massFit().weight();
   }
   if (velocity) result.velocity = velocity->report();
   result.faults = faultRecords(task.faults, monitor, result.contact_lost_at, result.fault_stop);

@@ -331,22 +331,19 @@ void HybridController::estimateWrench(const Vector6d& sensor, const AxisCommand&
 }
 
 void HybridController::transferMotionIntegral(const Matrix6d& A, const AxisCommand& command) {
-  Vector6d integral_task = A.transpose() * integral_motion_world_;
-  Vector6d a_held = Vector6d::Zero();
-  bool any = false;
-  for (int i = 0; i < 6; ++i) {
-    if (!command.force[i] || force_axes_prev_[i]) continue;
-    a_held[i] = gains_.motion_ki[i] * integral_task[i];
-    integral_task[i] = 0;
-    any = true;
-  }
-  if (!any) return;
+  bool new_force_axis = false;
+  for (int i = 0; i < 6; ++i) new_force_axis |= command.force[i] && !force_axes_prev_[i];
+  if (!new_force_axis) return;
   // q̈* = J_o⁻¹ A a gives τ = M J_o⁻¹ A a = J_oᵀ Λ A a (for 7 joints through J̄, Khatib 1987,
-  // eq. 51): the wrench in W the held acceleration produced at this pose. What it holds, a weight
-  // error, is a wrench fixed in W; as an acceleration it would change with Λ(q) along the path.
+  // eq. 51): the wrench in W the integral's acceleration produces at this pose. What it holds, a
+  // weight error, is a wrench fixed in W, so all of it becomes the held wrench, the motion axes'
+  // share too: kept as an acceleration, that share would act through Λ(q) as the pose changes,
+  // and no longer sum with the force axes' fixed share to the error held at the switch. The
+  // integral restarts from zero (docs/hybrid-control.md, "Integral action on the motion axes").
   // Once per phase switch, not per step.
+  const Vector6d a_held = gains_.motion_ki.cwiseProduct(A.transpose() * integral_motion_world_);
   wrench_held_world_.noalias() += taskInertiaWorld() * (A * a_held);
-  integral_motion_world_ = A * integral_task;
+  integral_motion_world_.setZero();
 }
 
 Matrix6d HybridController::taskInertiaWorld() const {

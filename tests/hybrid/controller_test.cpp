@@ -267,3 +267,53 @@ TEST_CASE("compensating friction: a reading equal to the model a step late adds 
   CHECK(largest_friction > 4);  // N
   CHECK(largest <= 1e-9);
 }
+
+TEST_CASE("the motion integral becomes one wrench fixed in W when the contact begins") {
+  // What the motion integral holds in free space is a model error: a weight, a wrench fixed in W.
+  // When axes become force axes, the whole integral is moved into the held wrench
+  // w = Λ(q₁) A K_i ∫ e (docs/hybrid-control.md, "Integral action on the motion axes"), so that
+  // its torque at any later pose q is J_o(q)ᵀ w. Measured as the difference of τ from a controller
+  // whose integral is zero, at the switch pose q₁ and at another pose q₂:
+  // Δτ(q₂) = J_o(q₂)ᵀ J_o(q₁)⁻ᵀ Δτ(q₁). Had the motion axes' part stayed an acceleration, it would
+  // act through Λ(q₂) at q₂, and the two would part.
+  const task::HybridTask task = hybrid_test::taskWithPath("");
+  const task::ControllerSettings& gains = task.settings.controller;
+  control::HybridController held(task.robot, Eigen::Isometry3d::Identity(), payloadOf(task), gains,
+                                 task.task_frame, nullptr, 0.001);
+  control::HybridController fresh(task.robot, Eigen::Isometry3d::Identity(), payloadOf(task), gains,
+                                  task.task_frame, nullptr, 0.001);
+  const Eigen::VectorXd q1 = someQ();
+  Eigen::VectorXd q2 = q1;
+  q2 << 2.30, -1.05, 2.05, -2.40, -1.45, 2.70;
+  const Eigen::VectorXd qd = Eigen::VectorXd::Zero(6);
+  const control::Vector6d zero = control::Vector6d::Zero();
+  held.reset(q1, qd, zero);
+  fresh.reset(q1, qd, zero);
+  // Free space, the arm held at q₁ against a reference twist on every axis: the errors and
+  // their integral grow in `held` only.
+  control::AxisCommand moving, still;
+  moving.twist_ref << 0.01, -0.02, 0.015, 0.05, -0.04, 0.03;
+  for (int k = 0; k < 200; ++k) {
+    held.step(q1, qd, zero, moving);
+    fresh.step(q1, qd, zero, still);
+  }
+  held.restartTargets();
+  fresh.restartTargets();
+  control::AxisCommand contact;
+  contact.in_contact = true;
+  contact.force = {false, false, true, true, true, false};
+  const Eigen::VectorXd tau_1 =
+      held.step(q1, qd, zero, contact) - fresh.step(q1, qd, zero, contact);
+  const Eigen::VectorXd tau_2 =
+      held.step(q2, qd, zero, contact) - fresh.step(q2, qd, zero, contact);
+  model::Workspace ws(held.model());
+  const Eigen::Vector3d p_link = model::toolPointInLastLink(
+      held.model(), payloadOf(task).T_tool_payload * payloadOf(task).p_payload_origin);
+  const Eigen::MatrixXd J1 = kinematics::pointJacobian(held.model(), ws, q1, 5, p_link);
+  const Eigen::MatrixXd J2 = kinematics::pointJacobian(held.model(), ws, q2, 5, p_link);
+  const Eigen::VectorXd w = J1.transpose().fullPivLu().solve(tau_1);
+  INFO("held wrench (W) " << w.transpose());
+  CHECK(w.head<3>().norm() > 0.1);  // N: the integral held something
+  const Eigen::VectorXd expected = J2.transpose() * w;
+  CHECK((tau_2 - expected).norm() <= 1e-9 * expected.norm());
+}

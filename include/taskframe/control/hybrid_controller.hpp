@@ -87,6 +87,8 @@ class HybridController {
 
   /// The contact wrench estimator (tare, payload compensation, filters) the step feeds.
   WrenchEstimator& estimator() { return estimator_; }
+  /// The payload's mass identified in contact (decoupled law).
+  const PayloadMassFit& massFit() const { return mass_fit_; }
   const WrenchEstimator& estimator() const { return estimator_; }
 
   /// One control step at the sampled state. Returns τ (N·m), always finite: a non-finite

@@ -33,6 +33,9 @@ class PayloadMassFit {
   double correction() const { return correction_; }
   /// m̂ + δm: the payload's mass as identified so far (kg).
   double mass() const { return model_mass_ + correction_; }
+  /// Σ |a|² of the samples so far (m²/s⁴). Were every residual exact, δm would be
+  /// (m − m̂) · weight / (weight + kPrior): the prior's share is what is not yet identified.
+  double weight() const { return sum_aa_; }
 
  private:
   double model_mass_;

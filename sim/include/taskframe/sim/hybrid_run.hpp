@@ -153,6 +153,8 @@ struct HybridRunResult {
   /// kg, the payload's mass in the controller's model and as it identified it by the run's end
   /// (torque law; 0 in velocity-interface runs).
   double payload_mass_model = 0, payload_mass_identified = 0;
+  /// m²/s⁴, the mass fit's Σ |a|² by the run's end (control::PayloadMassFit::weight).
+  double payload_mass_weight = 0;
   long saturated_steps = 0;
   std::vector<long> saturated_per_joint;
   std::optional<VelocityInterfaceReport> velocity;  ///< interface velocity only
