@@ -87,9 +87,9 @@ class HybridController {
 
   /// The contact wrench estimator (tare, payload compensation, filters) the step feeds.
   WrenchEstimator& estimator() { return estimator_; }
+  const WrenchEstimator& estimator() const { return estimator_; }
   /// The payload's mass identified in contact (decoupled law).
   const PayloadMassFit& massFit() const { return mass_fit_; }
-  const WrenchEstimator& estimator() const { return estimator_; }
 
   /// One control step at the sampled state. Returns τ (N·m), always finite: a non-finite
   /// reading is replaced by the last finite one, a non-finite τ (from a non-finite q or q̇) by
@@ -125,17 +125,17 @@ class HybridController {
   void estimateAcceleration(const Eigen::VectorXd& qd);
   /// e_T on the motion axes (zero on the force axes) and the next step's desired pose.
   void updateMotionErrors(const AxisCommand& command);
-  /// τ of the decoupled law: q̈* from b = A a_T + Ȧ V_T − J̇_o q̇ (square or redundant solve),
-  /// τ = M q̈* + n + J_oᵀ A F.
   /// The contact's Coulomb friction on the motion axes (T, the payload's wrench on the plane; zero
   /// on the force axes and without friction or friction_feedforward).
   Vector6d frictionFeedForward(const AxisCommand& command) const;
+  /// τ of the decoupled law: q̈* from b = A a_T + Ȧ V_T − J̇_o q̇ (square or redundant solve),
+  /// τ = M q̈* + n + J_oᵀ A F.
   void decoupledTorque(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Matrix6d& A,
                        const Vector6d& a_task, const AxisCommand& command);
-  /// The decoupled law's bumpless transfer: on the axes that became force-controlled this step,
-  /// what the motion integral held (an acceleration, K_i ∫ e) becomes the wrench it produced,
-  /// Λ A K_i ∫ e, held constant in W from then on (docs/hybrid-control.md, "Integral action on
-  /// the motion axes").
+  /// The decoupled law's bumpless transfer: when an axis becomes force-controlled, what the
+  /// motion integral held on every axis (an acceleration, K_i ∫ e) becomes the wrench it
+  /// produced, Λ A K_i ∫ e, held constant in W from then on, and the integral restarts
+  /// (docs/hybrid-control.md, "Integral action on the motion axes").
   void transferMotionIntegral(const Matrix6d& A, const AxisCommand& command);
   /// Λ at the last kinematics() pose, W (kg, kg·m²): the task inertia of the arm with its payload.
   Matrix6d taskInertiaWorld() const;
