@@ -47,7 +47,6 @@ HybridController::HybridController(const model::RobotModel& robot,
       last_(model_.dof() - 1),
       dof_(model_.dof()),
       estimator_(payload, model_.gravity, dt, gains.force_filter_hz, gains.disturbance_filter_hz),
-      friction_alpha_(lowPassAlpha(dt, gains.disturbance_filter_hz)),
       redundant_solver_(std::clamp(model_.dof(), 1, kMaxJoints)),
       mass_fit_(payload.inertial.mass) {
   if (dof_ < 6 || dof_ > kMaxJoints) {
@@ -148,8 +147,6 @@ void HybridController::reset(const Eigen::VectorXd& q, const Eigen::VectorXd& qd
   estimator_.setMassCorrection(0);
   accel_command_world_.setZero();
   accel_com_untransmitted_world_.setZero();
-  friction_filtered_world_.setZero();
-  friction_prev_world_.setZero();
   estimator_.reset(sensor);
   dls_steps_ = 0;
   // The Jacobian-transpose and impedance laws' Cartesian gains act through the task inertia at
@@ -258,16 +255,14 @@ void HybridController::decoupledTorque(const Eigen::VectorXd& q, const Eigen::Ve
   // the off-diagonal terms of J_o M⁻¹ J_oᵀ. Forces only: on the rotational axes the estimate's
   // noise would drive the wrist's small inertia. The estimate has its own low-pass
   // (disturbance_filter_hz), a trade of rejection speed against noise (docs/hybrid-control.md).
-  // The friction model F_μ acts at once; the compensation's filter then acts on what the model
+  // The friction model F_μ acts at once; the compensation's filter acts on what the model
   // misses, F_μ(k) + LPF(F̂(k) − F_μ(k − 1)): the reading at step k is the contact's response to
-  // the command of step k − 1, so the model enters the same low-pass (in W, as F̂) a step late.
+  // the command of step k − 1, so the estimator gets this step's model for its next sample.
   const Vector6d friction_task = frictionFeedForward(command);
-  friction_filtered_world_ += friction_alpha_ * (friction_prev_world_ - friction_filtered_world_);
-  friction_prev_world_.noalias() = R_wt * friction_task.head<3>();
+  estimator_.setModelledForce(R_wt * friction_task.head<3>());
   Vector6d wrench_task = state_.wrench_command + friction_task;  // F* is 0 on the motion axes
   if (command.in_contact && gains_.disturbance_compensation) {
-    const Eigen::Vector3d force_task =
-        R_wt.transpose() * (estimator_.disturbanceForceWorld() - friction_filtered_world_);
+    const Eigen::Vector3d force_task = R_wt.transpose() * estimator_.disturbanceForceWorld();
     for (int i = 0; i < 3; ++i)
       if (!command.force[i]) wrench_task[i] += force_task[i];
   }

@@ -17,6 +17,7 @@ WrenchEstimator::WrenchEstimator(const GrippedPayload& payload, const Eigen::Vec
 void WrenchEstimator::reset(const Vector6d& sensor) {
   filter_primed_ = false;
   wrench_filtered_.setZero();
+  modelled_force_world_.setZero();
   sensor_last_finite_ = sensor.allFinite() ? sensor : Vector6d::Zero();
 }
 
@@ -43,14 +44,14 @@ void WrenchEstimator::update(const Vector6d& sensor_tool, const PayloadMotion& m
     ++bias_count_;
   }
   wrench_raw_ = contactWrenchWorld(sensor - bias_sensor_, motion, P_untransmitted_world);
+  const Eigen::Vector3d unmodelled = wrench_raw_.head<3>() - modelled_force_world_;
   if (!filter_primed_) {
     wrench_filtered_ = wrench_raw_;
-    disturbance_force_world_ = wrench_raw_.head<3>();
+    disturbance_force_world_ = unmodelled;
     filter_primed_ = true;
   } else {
     wrench_filtered_ += filter_alpha_ * (wrench_raw_ - wrench_filtered_);
-    disturbance_force_world_ +=
-        disturbance_alpha_ * (wrench_raw_.head<3>() - disturbance_force_world_);
+    disturbance_force_world_ += disturbance_alpha_ * (unmodelled - disturbance_force_world_);
   }
 }
 

@@ -168,9 +168,6 @@ class HybridController {
   Vector6d jdot_qdot_;
   PayloadMotion motion_;
   WrenchEstimator estimator_;
-  double friction_alpha_;  // the disturbance filter's smoothing factor, for the friction model
-  Eigen::Vector3d friction_prev_world_ = Eigen::Vector3d::Zero();      // F_μ, last step, N, W
-  Eigen::Vector3d friction_filtered_world_ = Eigen::Vector3d::Zero();  // F_μ(k − 1) through it
   JointVector n_, qdd_, qdd_prev_, qd_prev_, tau_;
   JacobianSolver solver_;  // J_o⁻¹ with damped least squares near singularities (6 joints)
   RedundantJacobianSolver redundant_solver_;  // J̄ and the null-space solve (7 joints)

@@ -55,10 +55,15 @@ class WrenchEstimator {
               const Eigen::Matrix3d& P_untransmitted_world = Eigen::Matrix3d::Zero());
 
   /// The last sample's contact wrench at o_T in W ([f; m], payload on environment): unfiltered,
-  /// filtered, and the force through the disturbance filter.
+  /// filtered, and through the disturbance filter the force less the modelled one (below).
   const Vector6d& wrenchWorldRaw() const { return wrench_raw_; }
   const Vector6d& wrenchWorld() const { return wrench_filtered_; }
   const Eigen::Vector3d& disturbanceForceWorld() const { return disturbance_force_world_; }
+  /// The force (N, W, payload on environment) that a model predicts for the next sample (the
+  /// friction of the command just made): the disturbance filter then takes what the model
+  /// misses, LPF(f̂ − f_model) (docs/hybrid-control.md, "Friction feed-forward"). Zero after
+  /// reset().
+  void setModelledForce(const Eigen::Vector3d& force_world) { modelled_force_world_ = force_world; }
 
   /// The contact wrench at o_T in W for a (tared) reading and the payload's motion: Newton–Euler
   /// on the payload (Siciliano et al., Robotics, 2009, eqs. 7.103–7.104). In the directions
@@ -97,6 +102,7 @@ class WrenchEstimator {
   Vector6d wrench_raw_ = Vector6d::Zero();
   Vector6d wrench_filtered_ = Vector6d::Zero();
   Eigen::Vector3d disturbance_force_world_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d modelled_force_world_ = Eigen::Vector3d::Zero();
   bool filter_primed_ = false;
   Vector6d bias_sensor_ = Vector6d::Zero();
   Vector6d bias_sum_ = Vector6d::Zero();
