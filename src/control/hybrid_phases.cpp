@@ -23,6 +23,7 @@ HybridPhases::HybridPhases(const task::HybridTask& task, double dt, ContactLossR
   for (int i = 0; i < 3; ++i)
     untransmitted_force_[i] =
         task::isPlaneContact(task.contact.type) && natural[i] == task::Quantity::kWrench;
+  plane_friction_ = task::isPlaneContact(task.contact.type) ? task.contact.friction : 0.0;
 }
 
 const std::string& HybridPhases::phaseName() const {
@@ -121,8 +122,7 @@ const AxisCommand& HybridPhases::update(double t, HybridController& controller) 
   command_.in_contact = phase.in_contact;
   for (int i = 0; i < 3; ++i)
     command_.untransmitted_force[i] = phase.in_contact && untransmitted_force_[i];
-  command_.friction =
-      phase.in_contact && task::isPlaneContact(task_.contact.type) ? task_.contact.friction : 0.0;
+  command_.friction = phase.in_contact ? plane_friction_ : 0.0;
   for (int i = 0; i < 6; ++i) {
     const task::ArtificialConstraint& a = phase.artificial[i];
     const double value = a.reference.value(tp, path_speed) + (phase.in_contact ? offset_[i] : 0.0);

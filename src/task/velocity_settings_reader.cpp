@@ -1,6 +1,7 @@
 #include "velocity_settings_reader.hpp"
 
 #include <cmath>
+#include <initializer_list>
 #include <sstream>
 
 namespace taskframe::task {
@@ -18,6 +19,15 @@ const char* lawName(ControllerSettings::Law law) {
       return "admittance";
   }
   return "";
+}
+
+/// Refuses the first of `keys` that `controller` has: "controller KEY `why`".
+void refuseKeys(const yaml::Reader& r, const YAML::Node& controller,
+                std::initializer_list<const char*> keys, const std::string& why) {
+  for (const char* key : keys) {
+    if (r.optional(controller, key))
+      r.fail(r.keyNode(controller, key), std::string("controller ") + key + " " + why);
+  }
 }
 
 }  // namespace
@@ -102,26 +112,14 @@ void checkVelocityInterface(const yaml::Reader& r, const YAML::Node& root,
              "controller law admittance commands joint velocities: it needs interface velocity");
   }
   if (!velocity) {
-    for (const char* key : {"rate", "servo_delay", "admittance"}) {
-      if (r.optional(*controller, key)) {
-        std::ostringstream m;
-        m << "controller " << key
-          << " belongs to interface velocity (the torque interface runs every physics step)";
-        r.fail(r.keyNode(*controller, key), m.str());
-      }
-    }
+    refuseKeys(r, *controller, {"rate", "servo_delay", "admittance"},
+               "belongs to interface velocity (the torque interface runs every physics step)");
   }
   if (c.law != ControllerSettings::Law::kDecoupled) {
     // What only the decoupled torque law does (docs/hybrid-control.md).
-    for (const char* key :
-         {"disturbance_compensation", "disturbance_filter_hz", "friction_feedforward"}) {
-      if (r.optional(*controller, key)) {
-        std::ostringstream m;
-        m << "controller " << key << " belongs to law decoupled (this task's law is "
-          << lawName(c.law) << ")";
-        r.fail(r.keyNode(*controller, key), m.str());
-      }
-    }
+    refuseKeys(r, *controller,
+               {"disturbance_compensation", "disturbance_filter_hz", "friction_feedforward"},
+               std::string("belongs to law decoupled (this task's law is ") + lawName(c.law) + ")");
   }
   if (auto v = r.optional(*controller, "rate")) {
     // The controller runs every m-th physics step: m = 1 / (rate·dt) must be a whole number ≥ 1.

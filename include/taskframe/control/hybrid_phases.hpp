@@ -86,6 +86,8 @@ class HybridPhases {
   AxisCommand command_;
   /// The translational axes whose natural constraint (of the contact model) is f_i = 0.
   std::array<bool, 3> untransmitted_force_{};
+  /// The contact's Coulomb coefficient on a plane contact, else 0 (AxisCommand::friction).
+  double plane_friction_ = 0;
   std::vector<PhaseRecord> timeline_;
   std::string hold_name_ = "hold", done_name_ = "done";
 };
