@@ -62,6 +62,17 @@ Verdict envelopeTargets(const task::HybridTask& task, const sim::HybridRunResult
   return {why.str().empty(), why.str()};
 }
 
+/// A control experiment: the variant with this `controller:` section must miss the envelope's
+/// targets.
+void requireMissedWith(Edits edits, const std::string& controller) {
+  edits.push_back({"sim: {", "controller: " + controller + "\nsim: {"});
+  const task::HybridTask task = variant(edits);
+  const sim::HybridRunResult run = sim::runHybrid(task, shortOptions(-1));
+  const Verdict v = envelopeTargets(task, run);
+  INFO(v.why);
+  CHECK_FALSE(v.met);
+}
+
 void requireEnvelope(const Edits& edits, bool file_path = false) {
   const task::HybridTask task = variant(edits, false, file_path);
   const sim::HybridRunResult run = sim::runHybrid(task, shortOptions(-1));
@@ -268,11 +279,42 @@ TEST_CASE(
 
 TEST_CASE("with the force axes' former damping (40/s) the heavy payload still rocks at 0.3 s") {
   // The control experiment of the test above: the same task with controller.force.kd = 40.
-  Edits edits = kHeavyNarrowBase;
-  edits.push_back({"sim: {", "controller: {force: {kd: 40}}\nsim: {"});
-  const task::HybridTask task = variant(edits);
-  const sim::HybridRunResult run = sim::runHybrid(task, shortOptions(-1));
-  const Verdict v = envelopeTargets(task, run);
-  INFO(v.why);
-  CHECK_FALSE(v.met);
+  requireMissedWith(kHeavyNarrowBase, "{force: {kd: 40}}");
+}
+
+TEST_CASE("a face on a plane: no proportional term on the moments unless the file writes one") {
+  // The default (docs/hybrid-control.md, "Default gains"): the support bounds the moments, so
+  // their axes get the integral alone; the forces keep K_P = 0.5. A written force.kp holds as
+  // written on every axis. (The crank's moments keep 0.5: tests/scenes/peg_crank_test.cpp, the
+  // bearing's compliance, goes red without it.)
+  const task::ControllerSettings d = variant({}).settings.controller;
+  CHECK(d.force_kp[2] == 0.5);
+  CHECK(d.force_kp[3] == 0.0);
+  CHECK(d.force_kp[4] == 0.0);
+  const task::ControllerSettings w =
+      variant({{"sim: {", "controller: {force: {kp: 0.3}}\nsim: {"}}).settings.controller;
+  CHECK(w.force_kp == task::Vector6d::Constant(0.3));
+}
+
+/// Sample 216's payload, force and speed on tasks/cylinder_slide.yaml (the two tests below).
+const Edits kTallNarrowBase = {
+    {"f_z: -10", "f_z: -2.26"},
+    {"radius: 0.04, height: 0.12, mass: 0.8", "radius: 0.019, height: 0.21, mass: 0.32"},
+    {"grasp: {xyz: [0, 0, 0.06], rpy: [3.141592653589793, 0, 0]}", "grasp: top-face"},
+    {"speed: 0.05, accel: 0.25", "speed: 0.072, accel: 0.12"}};
+
+TEST_CASE("a tall light payload on a narrow base: no rocking cycle of the moment loop") {
+  // Modelled on sample 216 of the envelope campaign (docs/hybrid-control.md, "Default gains"):
+  // 0.32 kg, 21 cm tall, on a 1.9 cm base pressed at −2.26 N (the support holds 0.043 N·m). The
+  // moment axes have no proportional term by default; with one (K_P = 0.5, the test below) the
+  // base rocks from rim to rim at about 40 Hz for the whole slide, m_x swinging over the whole
+  // capacity, and f_z's error follows it.
+  REQUIRE(variant(kTallNarrowBase).settings.controller.force_kp[3] == 0.0);
+  requireEnvelope(kTallNarrowBase);
+}
+
+TEST_CASE("with a proportional term on the moments the tall payload rocks") {
+  // The control experiment of the test above: the same task with controller.force.kp = 0.5 on
+  // every force axis (the default until the envelope campaign measured it).
+  requireMissedWith(kTallNarrowBase, "{force: {kp: 0.5}}");
 }

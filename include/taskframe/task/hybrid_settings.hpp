@@ -183,7 +183,12 @@ struct ControllerSettings {
   /// (docs/hybrid-control.md, "Integral action on the motion axes"). When a file gives K_p or
   /// K_d but not K_i, K_i = 0.
   Vector6d motion_ki = Vector6d::Constant(kMotionBandwidth * kMotionBandwidth * kMotionBandwidth);
-  Vector6d force_kp = Vector6d::Constant(0.5);   ///< dimensionless, on force axes
+  /// Dimensionless, on force axes. The default on the moment axes of a face on a plane is 0
+  /// unless the file writes `force.kp` (readHybridTask): the support bounds the moment
+  /// (|m| ≤ |f_z| r), and the proportional term turns the estimate's fast content (impacts,
+  /// noise, its filter's lag) into commanded moment for at most a 1/(1 + K_P) cut of fast
+  /// disturbances (docs/hybrid-control.md, "Default gains").
+  Vector6d force_kp = Vector6d::Constant(0.5);
   Vector6d force_ki = Vector6d::Constant(20.0);  ///< 1/s, on force axes
   /// 1/s, on force axes: a_T = −K_vf V_T there (Khatib 1987, §5: the force-controlled
   /// directions get velocity damping), zero on a rigid contact, it damps a payload that rocks on
