@@ -1,11 +1,21 @@
 #include "taskframe/control/hybrid_laws.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace taskframe::control {
 
+bool onRim(const AxisCommand& command, const Vector6d& wrench_task, double rim_fraction) {
+  if (command.support_radius <= 0) return false;
+  return std::hypot(wrench_task[3], wrench_task[4]) >
+         rim_fraction * std::abs(wrench_task[2]) * command.support_radius;
+}
+
 Vector6d forceCommand(const AxisCommand& command, const Vector6d& wrench_task,
                       const task::ControllerSettings& gains, double dt, Vector6d& integral) {
+  // A face's moments: no proportional term while the base is flat (docs/hybrid-control.md,
+  // "Default gains").
+  const bool flat = command.support_radius > 0 && !onRim(command, wrench_task, gains.rim_fraction);
   Vector6d F_star = Vector6d::Zero();
   for (int i = 0; i < 6; ++i) {
     if (!command.force[i]) {
@@ -14,7 +24,8 @@ Vector6d forceCommand(const AxisCommand& command, const Vector6d& wrench_task,
     }
     const double err = command.wrench_ref[i] - wrench_task[i];
     integral[i] = std::clamp(integral[i] + err * dt, -gains.force_windup[i], gains.force_windup[i]);
-    F_star[i] = command.wrench_ref[i] + gains.force_kp[i] * err + gains.force_ki[i] * integral[i];
+    const double kp = flat && (i == 3 || i == 4) ? 0.0 : gains.force_kp[i];
+    F_star[i] = command.wrench_ref[i] + kp * err + gains.force_ki[i] * integral[i];
   }
   return F_star;
 }

@@ -24,6 +24,8 @@ HybridPhases::HybridPhases(const task::HybridTask& task, double dt, ContactLossR
     untransmitted_force_[i] =
         task::isPlaneContact(task.contact.type) && natural[i] == task::Quantity::kWrench;
   plane_friction_ = task::isPlaneContact(task.contact.type) ? task.contact.friction : 0.0;
+  if (task.contact.type == task::ContactType::kFaceOnPlane)
+    support_radius_ = task.settings.scene.payload.radius;
 }
 
 const std::string& HybridPhases::phaseName() const {
@@ -123,6 +125,7 @@ const AxisCommand& HybridPhases::update(double t, HybridController& controller) 
   for (int i = 0; i < 3; ++i)
     command_.untransmitted_force[i] = phase.in_contact && untransmitted_force_[i];
   command_.friction = phase.in_contact ? plane_friction_ : 0.0;
+  command_.support_radius = phase.in_contact ? support_radius_ : 0.0;
   for (int i = 0; i < 6; ++i) {
     const task::ArtificialConstraint& a = phase.artificial[i];
     const double value = a.reference.value(tp, path_speed) + (phase.in_contact ? offset_[i] : 0.0);

@@ -866,14 +866,6 @@ void checkJointCount(const Reader& r, const YAML::Node& root, const HybridTask& 
   }
 }
 
-/// Whether the file writes controller.force.kp (which then holds as written on every axis).
-bool forceKpWritten(const Reader& r, const YAML::Node& root) {
-  const auto controller = r.optional(root, "controller");
-  if (!controller) return false;
-  const auto force = r.optional(*controller, "force");
-  return force && r.optional(*force, "kp").has_value();
-}
-
 }  // namespace
 
 HybridTask readHybridTask(const Reader& r) {
@@ -922,10 +914,6 @@ HybridTask readHybridTask(const Reader& r) {
   }
   if (auto c = r.optional(root, "contact")) {
     task.contact = readContact(r, *c, task.settings.scene, scene_friction_written);
-  }
-  if (task.contact.type == ContactType::kFaceOnPlane && !forceKpWritten(r, root)) {
-    ControllerSettings& c = task.settings.controller;
-    c.force_kp[3] = c.force_kp[4] = 0;  // the support's moments (ControllerSettings::force_kp)
   }
   task.path_mark = r.mark(root);
   if (auto p = r.optional(root, "path")) {

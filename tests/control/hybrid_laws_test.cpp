@@ -49,6 +49,35 @@ TEST_CASE("force law: F* = F_d + K_P e + K_I ∫e per force axis, zero and clear
   CHECK(F[4] == Approx(0.75 * 0.01 + 5 * (0.002 + 0.00001)).margin(1e-15));
 }
 
+TEST_CASE("force law: a face's moments get the proportional term only on the rim") {
+  // The face's support: radius 2 cm pressed at 2 N holds |f_z| r = 0.04 N·m; the estimate's
+  // centre of pressure is |(m_x, m_y)| / |f_z| from the centre.
+  task::ControllerSettings gains;  // K_P 0.5, rim_fraction 0.7
+  AxisCommand c = cylinderCommand();
+  c.wrench_ref[2] = -2;
+  c.support_radius = 0.02;
+  Vector6d wrench;
+  wrench << 0, 0, -2, 0.02, 0.0195, 0;  // the centre of pressure at 0.698 r: flat
+  CHECK_FALSE(control::onRim(c, wrench, gains.rim_fraction));
+  Vector6d integral = Vector6d::Zero();
+  Vector6d F = control::forceCommand(c, wrench, gains, 0.001, integral);
+  CHECK(F[3] == Approx(gains.force_ki[3] * integral[3]));  // the integral alone
+  CHECK(F[4] == Approx(gains.force_ki[4] * integral[4]));
+  CHECK(F[2] == Approx(-2 + gains.force_ki[2] * integral[2]));  // f_z: no error, no P
+  wrench[4] = 0.0205;                                           // 0.712 r: on the rim
+  CHECK(control::onRim(c, wrench, gains.rim_fraction));
+  integral.setZero();
+  F = control::forceCommand(c, wrench, gains, 0.001, integral);
+  CHECK(F[3] == Approx(-0.5 * 0.02 + gains.force_ki[3] * integral[3]));
+  CHECK(F[4] == Approx(-0.5 * 0.0205 + gains.force_ki[4] * integral[4]));
+  // Without a support (another contact) the term acts everywhere.
+  c.support_radius = 0;
+  wrench[4] = 0.0195;
+  integral.setZero();
+  F = control::forceCommand(c, wrench, gains, 0.001, integral);
+  CHECK(F[3] == Approx(-0.5 * 0.02 + gains.force_ki[3] * integral[3]));
+}
+
 TEST_CASE("force law: the integral stops at ±force_windup") {
   task::ControllerSettings gains;
   gains.force_windup = Vector6d::Constant(0.05);

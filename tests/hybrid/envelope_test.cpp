@@ -14,15 +14,20 @@ namespace {
 
 using Edits = std::vector<std::pair<std::string, std::string>>;
 
-/// tasks/cylinder_slide.yaml with each `from` text replaced by its `to` (each must occur) and the
-/// corner path unless `file_path`, read through the real reader; a short tare unless `file_tare`.
-task::HybridTask variant(const Edits& edits, bool file_tare = false, bool file_path = false) {
-  std::string text = readText(taskFile());
+/// `text` with each `from` replaced by its `to` (each must occur).
+std::string edited(std::string text, const Edits& edits) {
   for (const auto& [from, to] : edits) {
     const std::size_t at = text.find(from);
     REQUIRE(at != std::string::npos);
     text.replace(at, from.size(), to);
   }
+  return text;
+}
+
+/// tasks/cylinder_slide.yaml with each `from` text replaced by its `to` (each must occur) and the
+/// corner path unless `file_path`, read through the real reader; a short tare unless `file_tare`.
+task::HybridTask variant(const Edits& edits, bool file_tare = false, bool file_path = false) {
+  std::string text = edited(readText(taskFile()), edits);
   if (!file_path) {
     const std::size_t a = text.find("points: [[");
     const std::size_t b = text.find("]]", a);
@@ -62,25 +67,34 @@ Verdict envelopeTargets(const task::HybridTask& task, const sim::HybridRunResult
   return {why.str().empty(), why.str()};
 }
 
-/// A control experiment: the variant with this `controller:` section must miss the envelope's
-/// targets.
-void requireMissedWith(Edits edits, const std::string& controller) {
-  edits.push_back({"sim: {", "controller: " + controller + "\nsim: {"});
-  const task::HybridTask task = variant(edits);
-  const sim::HybridRunResult run = sim::runHybrid(task, shortOptions(-1));
+/// A control experiment: the task must miss the envelope's targets.
+void requireMissed(const task::HybridTask& task,
+                   const sim::HybridRunOptions& options = shortOptions(-1)) {
+  const sim::HybridRunResult run = sim::runHybrid(task, options);
   const Verdict v = envelopeTargets(task, run);
   INFO(v.why);
   CHECK_FALSE(v.met);
 }
 
-void requireEnvelope(const Edits& edits, bool file_path = false) {
-  const task::HybridTask task = variant(edits, false, file_path);
-  const sim::HybridRunResult run = sim::runHybrid(task, shortOptions(-1));
+/// The variant with this `controller:` section must miss the envelope's targets.
+void requireMissedWith(Edits edits, const std::string& controller) {
+  edits.push_back({"sim: {", "controller: " + controller + "\nsim: {"});
+  requireMissed(variant(edits));
+}
+
+/// The task must meet the envelope's targets.
+void requireMet(const task::HybridTask& task,
+                const sim::HybridRunOptions& options = shortOptions(-1)) {
+  const sim::HybridRunResult run = sim::runHybrid(task, options);
   REQUIRE_FALSE(run.refusal);
   REQUIRE_FALSE(run.diverged);
   const Verdict v = envelopeTargets(task, run);
   INFO(v.why);
   CHECK(v.met);
+}
+
+void requireEnvelope(const Edits& edits, bool file_path = false) {
+  requireMet(variant(edits, false, file_path));
 }
 
 }  // namespace
@@ -282,20 +296,6 @@ TEST_CASE("with the force axes' former damping (40/s) the heavy payload still ro
   requireMissedWith(kHeavyNarrowBase, "{force: {kd: 40}}");
 }
 
-TEST_CASE("a face on a plane: no proportional term on the moments unless the file writes one") {
-  // The default (docs/hybrid-control.md, "Default gains"): the support bounds the moments, so
-  // their axes get the integral alone; the forces keep K_P = 0.5. A written force.kp holds as
-  // written on every axis. (The crank's moments keep 0.5: tests/scenes/peg_crank_test.cpp, the
-  // bearing's compliance, goes red without it.)
-  const task::ControllerSettings d = variant({}).settings.controller;
-  CHECK(d.force_kp[2] == 0.5);
-  CHECK(d.force_kp[3] == 0.0);
-  CHECK(d.force_kp[4] == 0.0);
-  const task::ControllerSettings w =
-      variant({{"sim: {", "controller: {force: {kp: 0.3}}\nsim: {"}}).settings.controller;
-  CHECK(w.force_kp == task::Vector6d::Constant(0.3));
-}
-
 /// Sample 216's payload, force and speed on tasks/cylinder_slide.yaml (the two tests below).
 const Edits kTallNarrowBase = {
     {"f_z: -10", "f_z: -2.26"},
@@ -306,15 +306,40 @@ const Edits kTallNarrowBase = {
 TEST_CASE("a tall light payload on a narrow base: no rocking cycle of the moment loop") {
   // Modelled on sample 216 of the envelope campaign (docs/hybrid-control.md, "Default gains"):
   // 0.32 kg, 21 cm tall, on a 1.9 cm base pressed at −2.26 N (the support holds 0.043 N·m). The
-  // moment axes have no proportional term by default; with one (K_P = 0.5, the test below) the
-  // base rocks from rim to rim at about 40 Hz for the whole slide, m_x swinging over the whole
-  // capacity, and f_z's error follows it.
-  REQUIRE(variant(kTallNarrowBase).settings.controller.force_kp[3] == 0.0);
+  // moments' proportional term acts only while the base is on its rim; with it on every step
+  // (the test below) the base rocks from rim to rim at about 40 Hz for the whole slide, m_x
+  // swinging over the whole capacity, and f_z's error follows it.
   requireEnvelope(kTallNarrowBase);
 }
 
-TEST_CASE("with a proportional term on the moments the tall payload rocks") {
-  // The control experiment of the test above: the same task with controller.force.kp = 0.5 on
-  // every force axis (the default until the envelope campaign measured it).
-  requireMissedWith(kTallNarrowBase, "{force: {kp: 0.5}}");
+TEST_CASE("with the moments' proportional term while flat too the tall payload rocks") {
+  // The control experiment of the test above: the proportional term on every step, not only
+  // while the base is on its rim (ControllerSettings::rim_fraction = 0).
+  task::HybridTask task = variant(kTallNarrowBase);
+  task.settings.controller.rim_fraction = 0;
+  requireMissed(task);
+}
+
+/// tests/hybrid/data/envelope_rim_landing.yaml (sample 157 of the arc campaign) with each
+/// `from` replaced by its `to`.
+task::HybridTask rimLanding(const Edits& edits = {}) {
+  const std::string file =
+      std::string(TASKFRAME_SOURCE_DIR) + "/tests/hybrid/data/envelope_rim_landing.yaml";
+  return task::readHybridTask(yaml::Reader::fromString(edited(readText(file), edits), file));
+}
+
+TEST_CASE("a base landing on its rim at the touch is tipped back flat within the settling") {
+  // 0.28 kg on a 2.3 cm base at −3.91 N, the model's payload 46 % light: the touch puts the base
+  // on its rim, where the measured moment is the support's whole capacity. The moments'
+  // proportional term acts there (the estimate's centre of pressure beyond 0.7 r), and its answer
+  // to that moment tips the base back flat: f_z max 0.13 N after the settling. Without it (the
+  // test below) the integral alone is slower and overshoots onto the other rim: 0.55 N against
+  // the 0.39 N bound.
+  requireMet(rimLanding(), sim::HybridRunOptions{});  // the campaign's start, 1 cm up
+}
+
+TEST_CASE("without the moments' proportional term the base still rocks on its rim at 0.3 s") {
+  requireMissed(
+      rimLanding({{"controller:\n", "controller:\n  force: {kp: [0.5, 0.5, 0.5, 0, 0, 0.5]}\n"}}),
+      sim::HybridRunOptions{});
 }

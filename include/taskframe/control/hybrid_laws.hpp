@@ -36,11 +36,20 @@ struct AxisCommand {
   /// it is > 0 the decoupled law feeds the sliding friction forward (docs/hybrid-control.md,
   /// "Friction feed-forward").
   double friction = 0;
+  /// In contact with a face on a plane: the radius of the face (m), whose support bounds the
+  /// moments about T's x and y to |f_z| r; 0 otherwise (see forceCommand).
+  double support_radius = 0;
 };
+
+/// Whether the estimated wrench puts the centre of pressure of a face's support beyond
+/// `rim_fraction` of its radius, |(m_x, m_y)| > rim_fraction |f_z| r: the base is on its rim or
+/// close to it. False without a support (command.support_radius = 0).
+bool onRim(const AxisCommand& command, const Vector6d& wrench_task, double rim_fraction);
 
 /// Force axes: F* = F_d + K_P (F_d − F̂) + K_I ∫ (F_d − F̂) dt with the integral clamped to
 /// ±force_windup (docs/control-reference.md 3); on motion axes F* = 0 and the integral is
-/// cleared. `integral` (N·s, N·m·s) is advanced by one step of `dt` (s).
+/// cleared. `integral` (N·s, N·m·s) is advanced by one step of `dt` (s). On the moment axes of a
+/// face's support (command.support_radius > 0) the proportional term acts only while onRim.
 Vector6d forceCommand(const AxisCommand& command, const Vector6d& wrench_task,
                       const task::ControllerSettings& gains, double dt, Vector6d& integral);
 

@@ -88,6 +88,8 @@ class HybridPhases {
   std::array<bool, 3> untransmitted_force_{};
   /// The contact's Coulomb coefficient on a plane contact, else 0 (AxisCommand::friction).
   double plane_friction_ = 0;
+  /// The face's radius (m) on a face-on-plane contact, else 0 (AxisCommand::support_radius).
+  double support_radius_ = 0;
   std::vector<PhaseRecord> timeline_;
   std::string hold_name_ = "hold", done_name_ = "done";
 };

@@ -183,11 +183,8 @@ struct ControllerSettings {
   /// (docs/hybrid-control.md, "Integral action on the motion axes"). When a file gives K_p or
   /// K_d but not K_i, K_i = 0.
   Vector6d motion_ki = Vector6d::Constant(kMotionBandwidth * kMotionBandwidth * kMotionBandwidth);
-  /// Dimensionless, on force axes. The default on the moment axes of a face on a plane is 0
-  /// unless the file writes `force.kp` (readHybridTask): the support bounds the moment
-  /// (|m| ≤ |f_z| r), and the proportional term turns the estimate's fast content (impacts,
-  /// noise, its filter's lag) into commanded moment for at most a 1/(1 + K_P) cut of fast
-  /// disturbances (docs/hybrid-control.md, "Default gains").
+  /// Dimensionless, on force axes. On the moments of a face on a plane it acts only while the
+  /// base is on its rim (rim_fraction).
   Vector6d force_kp = Vector6d::Constant(0.5);
   Vector6d force_ki = Vector6d::Constant(20.0);  ///< 1/s, on force axes
   /// 1/s, on force axes: a_T = −K_vf V_T there (Khatib 1987, §5: the force-controlled
@@ -203,6 +200,13 @@ struct ControllerSettings {
           .finished();
   /// |∫ (F_d − F̂) dt| is clamped to this (N·s, N·m·s), per axis: the anti-windup limit.
   Vector6d force_windup = Vector6d::Constant(2.0);
+  /// On a face on a plane the moments' proportional term acts only while the estimate puts the
+  /// centre of pressure beyond this fraction of the face's radius: a moment command must stay
+  /// inside what the support holds (|m| ≤ |f_z| r), and while the base is flat the term only
+  /// turns the estimate's fast content (impacts, noise, its filter's lag) into commanded moment;
+  /// on the rim its answer to the rim's moment tips the base back flat (docs/hybrid-control.md,
+  /// "Default gains"). The law's constant, not a file key; 0 gives the term everywhere.
+  double rim_fraction = 0.7;
   double force_filter_hz = 50.0;  ///< cutoff of the first-order low-pass on the estimated wrench
   double dls_damping = 0.01;      ///< λ of damped least squares near singularities
   /// `controller.posture`: the posture task of a 7-joint arm in the null space of the task,
