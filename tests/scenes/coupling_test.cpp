@@ -44,7 +44,7 @@ void show(const sim::CouplingMatrix& m) {
 }  // namespace
 
 TEST_CASE("tilted plane: the coupling matrix is within 5 % on a converged plant") {
-  // tasks/tilted_slide.yaml at 100 iterations, as tasks/cylinder_coupling.yaml (measured: 2.0 %,
+  // tasks/tilted_slide.yaml at 100 iterations, as tasks/cylinder_coupling.yaml (measured: 2.2 %,
   // m_x after the f_z step).
   show(couplingOf("tilted_slide.yaml", 100, "slide",
                   "v_x: 0.01, v_y: 0.002, f_z: -2.0, m_x: 0.02, m_y: 0.02, w_z: 0.02"));
@@ -84,9 +84,8 @@ TEST_CASE(
   // tasks/wipe_circle.yaml. The f_z step raises the friction μ Δf_z = 0.6 N at once; fed forward
   // from the commanded normal force and centre of pressure (docs/hybrid-control.md, "Friction
   // feed-forward") it is cancelled in the same step. Measured: the largest entry 6.6 % at 100
-  // iterations, 5.4 % at 300, 1.7 % at 1000 (v_y after the v_x step, the same at every count:
-  // the law's own path following); without the feed-forward m_y after the f_z step is 261 % at
-  // 100 and at 1000 (the law's, not the plant's).
+  // iterations, 5.2 % at 300, 2.1 % at 1000 (w_z after the v_x step); without the feed-forward
+  // m_y after the f_z step is 372 % at 100 and 378 % at 1000 (the law's, not the plant's).
   const std::string steps = "v_x: 0.01, v_y: 0.002, f_z: -2.0, m_x: 0.02, m_y: 0.02, w_z: 0.02";
   show(couplingOf("wipe_circle.yaml", 1000, "wipe", steps));
   const sim::CouplingMatrix without =
