@@ -24,7 +24,8 @@ Vector6d forceCommand(const AxisCommand& command, const Vector6d& wrench_task,
     }
     const double err = command.wrench_ref[i] - wrench_task[i];
     integral[i] = std::clamp(integral[i] + err * dt, -gains.force_windup[i], gains.force_windup[i]);
-    const double kp = flat && (i == 3 || i == 4) ? 0.0 : gains.force_kp[i];
+    const bool support_moment = i == 3 || i == 4;  // about T's x and y (z: the plane's normal)
+    const double kp = flat && support_moment ? 0.0 : gains.force_kp[i];
     F_star[i] = command.wrench_ref[i] + kp * err + gains.force_ki[i] * integral[i];
   }
   return F_star;

@@ -54,7 +54,7 @@ TEST_CASE("force law: a face's moments get the proportional term only on the rim
   // centre of pressure is |(m_x, m_y)| / |f_z| from the centre.
   task::ControllerSettings gains;  // K_P 0.5, rim_fraction 0.7
   AxisCommand c = cylinderCommand();
-  c.wrench_ref[2] = -2;
+  c.wrench_ref[2] = -2.5;  // F̂_z −2 N below: an error on f_z, whose term stays
   c.support_radius = 0.02;
   Vector6d wrench;
   wrench << 0, 0, -2, 0.02, 0.0195, 0;  // the centre of pressure at 0.698 r: flat
@@ -63,8 +63,8 @@ TEST_CASE("force law: a face's moments get the proportional term only on the rim
   Vector6d F = control::forceCommand(c, wrench, gains, 0.001, integral);
   CHECK(F[3] == Approx(gains.force_ki[3] * integral[3]));  // the integral alone
   CHECK(F[4] == Approx(gains.force_ki[4] * integral[4]));
-  CHECK(F[2] == Approx(-2 + gains.force_ki[2] * integral[2]));  // f_z: no error, no P
-  wrench[4] = 0.0205;                                           // 0.712 r: on the rim
+  CHECK(F[2] == Approx(-2.5 + 0.5 * -0.5 + gains.force_ki[2] * integral[2]));  // f_z keeps K_P
+  wrench[4] = 0.0205;  // 0.712 r: on the rim
   CHECK(control::onRim(c, wrench, gains.rim_fraction));
   integral.setZero();
   F = control::forceCommand(c, wrench, gains, 0.001, integral);

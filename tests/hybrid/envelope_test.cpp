@@ -320,6 +320,8 @@ TEST_CASE("with the moments' proportional term while flat too the tall payload r
   requireMissed(task);
 }
 
+namespace {
+
 /// tests/hybrid/data/envelope_rim_landing.yaml (sample 157 of the arc campaign) with each
 /// `from` replaced by its `to`.
 task::HybridTask rimLanding(const Edits& edits = {}) {
@@ -327,6 +329,8 @@ task::HybridTask rimLanding(const Edits& edits = {}) {
       std::string(TASKFRAME_SOURCE_DIR) + "/tests/hybrid/data/envelope_rim_landing.yaml";
   return task::readHybridTask(yaml::Reader::fromString(edited(readText(file), edits), file));
 }
+
+}  // namespace
 
 TEST_CASE("a base landing on its rim at the touch is tipped back flat within the settling") {
   // 0.28 kg on a 2.3 cm base at −3.91 N, the model's payload 46 % light: the touch puts the base
