@@ -160,7 +160,7 @@ void HybridController::reset(const Eigen::VectorXd& q, const Eigen::VectorXd& qd
 void HybridController::restartTargets() {
   p_desired_ = state_.T_world_task.translation();
   R_desired_ = state_.T_world_payload.linear();
-  integral_.setZero();  // the motion integral is kept: what it holds must not drop at a switch
+  integral_force_world_.setZero();  // the motion integral is kept: it must not drop at a switch
 }
 
 void HybridController::estimateAcceleration(const Eigen::VectorXd& qd) {
@@ -370,9 +370,15 @@ const JointVector& HybridController::step(const Eigen::VectorXd& q, const Eigen:
 
   // Conditional integration (anti-windup against torque saturation; Åström & Murray, Feedback
   // Systems, 2008, §10.4): this step's integrator updates are undone if τ saturates below.
-  const Vector6d force_integral_before = integral_;
+  const Vector6d force_integral_before = integral_force_world_;
   const Vector6d motion_integral_before = integral_motion_world_;
-  state_.wrench_command = forceCommand(command, state_.wrench_task, gains_, dt_, integral_);
+  // The force integral is kept in W too: what it holds, a model error, turns with W, not with T,
+  // when T turns along the path (the frame turning under it would rotate a held moment onto the
+  // support; docs/hybrid-control.md, "The force integral in W").
+  Vector6d force_integral_task = A.transpose() * integral_force_world_;
+  state_.wrench_command =
+      forceCommand(command, state_.wrench_task, gains_, dt_, force_integral_task);
+  integral_force_world_.noalias() = A * force_integral_task;
   // The motion integral is kept in W: what it holds, a weight error, is fixed in W while T turns
   // along the path.
   Vector6d e_motion = Vector6d::Zero();
@@ -405,7 +411,7 @@ const JointVector& HybridController::step(const Eigen::VectorXd& q, const Eigen:
   bool saturated = false;
   for (int j = 0; j < dof_; ++j) saturated |= tau_max_[j] > 0 && std::abs(tau_[j]) > tau_max_[j];
   if (saturated) {
-    integral_ = force_integral_before;
+    integral_force_world_ = force_integral_before;
     integral_motion_world_ = motion_integral_before;
   }
   state_.saturated = saturated;

@@ -1,10 +1,13 @@
-// The controller's pieces without Bullet: payload merge, contact-wrench estimation, σ_min.
+// The controller's pieces outside the closed loop: payload merge, contact-wrench estimation,
+// σ_min, the integrals' frames.
 #include <Eigen/SVD>
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <utility>
 
 #include "hybrid_fixture.hpp"
 #include "taskframe/control/hybrid_controller.hpp"
+#include "taskframe/control/hybrid_ik.hpp"
 #include "taskframe/dynamics/crba.hpp"
 #include "taskframe/dynamics/dynamics.hpp"
 #include "taskframe/kinematics/jacobian.hpp"
@@ -316,4 +319,64 @@ TEST_CASE("the motion integral becomes one wrench fixed in W when the contact be
   CHECK(w.head<3>().norm() > 0.1);  // N: the integral held something
   const Eigen::VectorXd expected = J2.transpose() * w;
   CHECK((tau_2 - expected).norm() <= 1e-9 * expected.norm());
+}
+
+TEST_CASE("the force integral is kept in W while the task frame turns through the corner") {
+  // What the force integral holds is a model error fixed in W (a link's weight misjudged: its
+  // moment about o_T). T turns with the path, 90° through the corner; kept in T's axes, the
+  // moment the integral holds turned with T, onto the support, which tipped a light payload on a
+  // 1 cm base there (docs/hybrid-control.md, "The force integral in W"). Measured as the
+  // difference of τ from a controller whose integral differs: the wrench it makes,
+  // Δw = J_o⁻ᵀ Δτ, must be the same in W before and after the corner.
+  const task::HybridTask task = hybrid_test::taskWithPath(hybrid_test::kCornerPath);
+  const sim::HybridStart start = sim::planHybridStart(task);
+  REQUIRE_FALSE(start.refusal);
+  const control::GrippedPayload payload = payloadOf(task);
+  control::LastBodyFrame frame;
+  frame.p_joint = task.robot.T_last_tool * (payload.T_tool_payload * payload.p_payload_origin);
+  frame.R_joint = task.robot.T_last_tool.linear() * payload.T_tool_payload.linear();
+  const control::PathTrace trace =
+      control::tracePath(task.robot, frame, *task.path, task.task_frame.T_world_plane,
+                         start.T_world_base_face.linear(), start.q);
+  REQUIRE_FALSE(trace.unreachable);
+  REQUIRE(trace.samples.size() > 10);
+
+  const task::ControllerSettings& gains = task.settings.controller;
+  control::HybridController held(task.robot, Eigen::Isometry3d::Identity(), payload, gains,
+                                 task.task_frame, &*task.path, 0.001);
+  control::HybridController fresh(task.robot, Eigen::Isometry3d::Identity(), payload, gains,
+                                  task.task_frame, &*task.path, 0.001);
+  const Eigen::VectorXd qd = Eigen::VectorXd::Zero(6);
+  const control::Vector6d zero = control::Vector6d::Zero();
+  const Eigen::VectorXd& q_first = trace.samples.front().q;
+  held.reset(q_first, qd, zero);
+  fresh.reset(q_first, qd, zero);
+  // In contact on z, m_x, m_y; `held` is asked for other moments for 0.1 s, so its integral holds
+  // more than `fresh`'s from then on (both integrate the same errors afterwards).
+  control::AxisCommand contact;
+  contact.in_contact = true;
+  contact.force = {false, false, true, true, true, false};
+  control::AxisCommand asking = contact;
+  asking.wrench_ref[3] = 0.02;
+  asking.wrench_ref[4] = -0.01;
+  for (int k = 0; k < 100; ++k) {
+    held.step(q_first, qd, zero, asking);
+    fresh.step(q_first, qd, zero, contact);
+  }
+  auto heldWrench = [&](const Eigen::VectorXd& q) {
+    const Eigen::VectorXd d_tau =
+        held.step(q, qd, zero, contact) - fresh.step(q, qd, zero, contact);
+    return control::Vector6d(held.jacobian().transpose().fullPivLu().solve(d_tau));
+  };
+  const control::Vector6d w_first = heldWrench(q_first);
+  const Eigen::Matrix3d R_first = held.state().T_world_task.linear();
+  control::Vector6d w_last = w_first;
+  for (const control::PathTrace::Sample& sample : trace.samples) w_last = heldWrench(sample.q);
+  const Eigen::Matrix3d R_last = held.state().T_world_task.linear();
+  const double turned = std::acos(std::clamp(R_first.col(0).dot(R_last.col(0)), -1.0, 1.0));
+  INFO("T turned " << turned << " rad; held wrench (W) before " << w_first.transpose() << ", after "
+                   << w_last.transpose());
+  CHECK(turned > 1.4);                     // the corner's quarter turn
+  CHECK(w_first.tail<3>().norm() > 1e-3);  // N·m: the integral held a moment
+  CHECK((w_last - w_first).norm() <= 1e-6 * w_first.norm());
 }

@@ -322,12 +322,16 @@ TEST_CASE("with the moments' proportional term while flat too the tall payload r
 
 namespace {
 
+/// A task file of tests/hybrid/data with each `from` replaced by its `to`.
+task::HybridTask dataTask(const std::string& name, const Edits& edits = {}) {
+  const std::string file = std::string(TASKFRAME_SOURCE_DIR) + "/tests/hybrid/data/" + name;
+  return task::readHybridTask(yaml::Reader::fromString(edited(readText(file), edits), file));
+}
+
 /// tests/hybrid/data/envelope_rim_landing.yaml (sample 157 of the arc campaign) with each
 /// `from` replaced by its `to`.
 task::HybridTask rimLanding(const Edits& edits = {}) {
-  const std::string file =
-      std::string(TASKFRAME_SOURCE_DIR) + "/tests/hybrid/data/envelope_rim_landing.yaml";
-  return task::readHybridTask(yaml::Reader::fromString(edited(readText(file), edits), file));
+  return dataTask("envelope_rim_landing.yaml", edits);
 }
 
 }  // namespace
@@ -346,4 +350,14 @@ TEST_CASE("without the moments' proportional term the base still rocks on its ri
   requireMissed(
       rimLanding({{"controller:\n", "controller:\n  force: {kp: [0.5, 0.5, 0.5, 0, 0, 0.5]}\n"}}),
       sim::HybridRunOptions{});
+}
+
+TEST_CASE("a light payload on a 1 cm base stays flat through the corner: force integral in W") {
+  // Sample 470 of the envelope campaign (tests/hybrid/data/envelope_corner_turn.yaml;
+  // docs/hybrid-control.md, "The force integral in W"): the moments' integral holds the model's
+  // errors about o_T, 0.19 N·m here against a support of 0.012 N·m, and those are fixed in W.
+  // Kept in T's axes, it turned a quarter turn with T in the corner's blend: the base tipped
+  // there and stayed tipped while the integral converged again at the rate the rim allows
+  // (tilt max 1.9°, f_z rms 0.061 N). Kept in W: tilt max 0.034°, f_z rms 0.030 N.
+  requireMet(dataTask("envelope_corner_turn.yaml"), sim::HybridRunOptions{});
 }

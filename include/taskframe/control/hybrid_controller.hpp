@@ -175,7 +175,7 @@ class HybridController {
   JointVector posture_delta_;                 // scratch: (I − J̄ J_o)(q_rest − q), rad
   Eigen::Vector3d p_desired_;
   Eigen::Matrix3d R_desired_;
-  Vector6d integral_ = Vector6d::Zero();               // ∫ (F_d − F̂) dt, T axes
+  Vector6d integral_force_world_ = Vector6d::Zero();   // ∫ A S_f (F_d − F̂) dt, W axes
   Vector6d integral_motion_world_ = Vector6d::Zero();  // ∫ A S_v e_T dt, W axes (m·s, rad·s)
   Vector6d wrench_held_world_ = Vector6d::Zero();      // the transferred integral, [N; N·m] in W
   PayloadMassFit mass_fit_;                            // δm from the untransmitted residual
