@@ -376,6 +376,7 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
   WorldOptions world_options;
   world_options.dt = dt;
   world_options.solver_iterations = task.settings.scene.solver_iterations;
+  world_options.contact_erp = task.settings.scene.contact_erp;
   World world(arm_world.gravity, world_options);
   RobotBody robot(world, arm_world);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(task.robot.dof());

@@ -26,6 +26,8 @@ void World::build() {
   if (options_.solver_iterations < 1) {
     throw std::invalid_argument("World: solver_iterations must be at least 1");
   }
+  if (!(options_.contact_erp > 0 && options_.contact_erp <= 1))
+    throw std::invalid_argument("World: contact_erp must be in (0, 1]");
   configuration_ = std::make_unique<btDefaultCollisionConfiguration>();
   dispatcher_ = std::make_unique<btCollisionDispatcher>(configuration_.get());
   broadphase_ = std::make_unique<btDbvtBroadphase>();
@@ -34,6 +36,7 @@ void World::build() {
                                                       solver_.get(), configuration_.get());
   world_->setGravity(btVector3(gravity_world_.x(), gravity_world_.y(), gravity_world_.z()));
   world_->getSolverInfo().m_numIterations = options_.solver_iterations;
+  world_->getSolverInfo().m_erp2 = options_.contact_erp;
   // Coulomb friction along the slip direction: btMultiBodyDynamicsWorld turns on a second
   // friction row per contact point, orthogonal to the slip and clamped on its own to μ f_n, so a
   // sliding contact also sticks sideways and the friction force reaches √2 μ f_n (a box, not

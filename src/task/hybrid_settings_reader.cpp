@@ -51,9 +51,9 @@ SceneSettings::Crank readCrank(const yaml::Reader& r, const YAML::Node& node) {
 
 SceneSettings readScene(const yaml::Reader& r, const YAML::Node& node) {
   SceneSettings s;
-  r.expectKeys(
-      node, "scene",
-      {"plane", "payload", "base_ring", "solver_iterations", "joint_friction", "hole", "crank"});
+  r.expectKeys(node, "scene",
+               {"plane", "payload", "base_ring", "solver_iterations", "contact_erp",
+                "joint_friction", "hole", "crank"});
   if (auto hole = r.optional(node, "hole")) s.hole = readHole(r, *hole);
   if (auto crank = r.optional(node, "crank")) s.crank = readCrank(r, *crank);
   if (auto plane = r.optional(node, "plane")) {
@@ -120,6 +120,14 @@ SceneSettings readScene(const yaml::Reader& r, const YAML::Node& node) {
     if (s.solver_iterations < 1 || s.solver_iterations > 10000)
       r.fail(*v, "solver_iterations must be in 1..10000 (got " +
                      std::to_string(s.solver_iterations) + ")");
+  }
+  if (auto v = r.optional(node, "contact_erp")) {
+    s.contact_erp = r.number(*v, "contact_erp");
+    if (!(s.contact_erp > 0 && s.contact_erp <= 1)) {
+      std::ostringstream o;
+      o << "contact_erp must be in (0, 1] (got " << s.contact_erp << ")";
+      r.fail(*v, o.str());
+    }
   }
   if (auto v = r.optional(node, "joint_friction")) {
     // One coefficient for every joint or one per joint; the robot's joint count is checked by

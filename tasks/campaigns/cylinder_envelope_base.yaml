@@ -7,6 +7,9 @@
 # - The targets (issue 13): f_z rms error <= max(2 % |f_z|, 0.05 N), max <= max(10 % |f_z|, 0.3 N),
 #   path error <= 1 mm, tilt <= 0.1 deg, in the slide after 0.3 s of settling; a lost contact fails
 #   the run (exit 1) whatever the expectations.
+# - The plant corrects 80 % of a contact's penetration per step (`contact_erp: 0.8`; Bullet's 0.2
+#   leaves light payloads pressed hard tilted by their penetration: docs/hybrid-control.md, "Plant
+#   fidelity").
 # - sim.duration covers the slowest path speed (0.005 m/s over the 0.45 m path: 90 s); a run ends
 #   when its last phase does.
 kind: hybrid
@@ -15,6 +18,7 @@ robot: ../robots/ur5e.yaml
 scene:
   plane: {height: 0.0, friction: 0.0}
   solver_iterations: 30
+  contact_erp: 0.8
   payload: {shape: cylinder, radius: 0.04, height: 0.12, mass: 0.8, grasp: top-face}
   joint_friction: 0.0
 task_frame:

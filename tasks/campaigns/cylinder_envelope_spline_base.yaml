@@ -10,6 +10,7 @@ robot: ../robots/ur5e.yaml
 scene:
   plane: {height: 0.0, friction: 0.0}
   solver_iterations: 30
+  contact_erp: 0.8
   payload: {shape: cylinder, radius: 0.04, height: 0.12, mass: 0.8, grasp: top-face}
   joint_friction: 0.0
 task_frame:

@@ -361,3 +361,36 @@ TEST_CASE("a light payload on a 1 cm base stays flat through the corner: force i
   // (tilt max 1.9°, f_z rms 0.061 N). Kept in W: tilt max 0.034°, f_z rms 0.030 N.
   requireMet(dataTask("envelope_corner_turn.yaml"), sim::HybridRunOptions{});
 }
+
+namespace {
+
+/// Sample 465's payload and force on tasks/cylinder_slide.yaml (the test below): 0.053 kg on a
+/// 1.3 cm base pressed at −30 N.
+const Edits kLightPressedHard = {
+    {"f_z: -10", "f_z: -30"},
+    {"radius: 0.04, height: 0.12, mass: 0.8", "radius: 0.0128, height: 0.077, mass: 0.0525"},
+    {"grasp: {xyz: [0, 0, 0.06], rpy: [3.141592653589793, 0, 0]}", "grasp: top-face"}};
+
+/// rad: the payload's largest tilt in the slide after 0.3 s, at the plant's `contact_erp`.
+double slideTilt(double contact_erp) {
+  task::HybridTask task = variant(kLightPressedHard);
+  task.settings.scene.contact_erp = contact_erp;
+  const sim::HybridRunResult run = sim::runHybrid(task, shortOptions(-1));
+  REQUIRE_FALSE(run.refusal);
+  REQUIRE_FALSE(run.contact_lost);
+  return sim::evaluateHybrid(task, run, 0.3).tilt_max;
+}
+
+}  // namespace
+
+TEST_CASE("a light payload pressed hard: the tilt is the plant's, gone at contact_erp 0.8") {
+  // docs/hybrid-control.md, "Plant fidelity": at Bullet's contact error reduction (0.2) the
+  // base keeps a pattern of penetration depths across its ring, a steady tilt with the moments
+  // at zero, beyond the envelope's 0.1°; correcting 80 % of the depth per step leaves a rigid
+  // plane's flat base. The controller is the same in both runs.
+  const double tilt_bullet = slideTilt(0.2);
+  const double tilt_corrected = slideTilt(0.8);
+  INFO("tilt at 0.2: " << tilt_bullet << " rad, at 0.8: " << tilt_corrected << " rad");
+  CHECK(tilt_bullet > 0.1 * M_PI / 180);
+  CHECK(tilt_corrected <= 0.1 * M_PI / 180);
+}

@@ -106,6 +106,11 @@ struct SceneSettings {
   /// contact fidelity. 10 keeps the main task 20× faster than real time; the decoupling
   /// measurements need about 100 for a rigid contact (docs/hybrid-control.md, "Plant fidelity").
   int solver_iterations = 10;
+  /// Bullet's contact error reduction (its m_erp2): the fraction of a contact's penetration the
+  /// solver corrects per step, in (0, 1]. Bullet's 0.2 leaves a light payload pressed hard on a
+  /// face with a steady penetration pattern, a tilt that falls with the iterations; 0.8 removes
+  /// it at no cost (docs/hybrid-control.md, "Plant fidelity"). The envelope campaigns use 0.8.
+  double contact_erp = 0.2;
   /// Viscous friction in the plant's joints (N·m·s/rad per joint, τ_friction = −b q̇): a plant
   /// effect the controller's model does not have (issue 13's model errors). Empty = none.
   Eigen::VectorXd joint_friction;

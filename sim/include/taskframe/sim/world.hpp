@@ -43,6 +43,9 @@ constexpr int collideWithAllBut(int groups) { return ~groups; }
 struct WorldOptions {
   double dt = 0.001;           ///< s, the fixed step
   int solver_iterations = 10;  ///< multibody constraint solver (PGS) iterations per step
+  /// Contact error reduction (Bullet's m_erp2, Baumgarte): the fraction of a contact's
+  /// penetration corrected per step, in (0, 1]; Bullet's default.
+  double contact_erp = 0.2;
 };
 
 class World {
