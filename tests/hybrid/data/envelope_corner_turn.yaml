@@ -1,6 +1,7 @@
 # Sample 470 of tasks/campaigns/cylinder_envelope.yaml: 0.135 kg on a 1 cm base pressed at -1.16 N
 # (the support holds 0.012 N·m), the model's link masses 6 % heavy and its payload 26 % heavy; T
-# turns a quarter turn in the corner's 1.1 cm blend. tests/hybrid/envelope_test.cpp.
+# turns a quarter turn in the corner's 1.1 cm blend. The plant at Bullet's contact_erp (0.2), as the
+# campaign had it then. tests/hybrid/envelope_test.cpp.
 kind: hybrid
 name: cylinder-envelope
 robot: ../../../tasks/robots/ur5e.yaml
