@@ -372,9 +372,9 @@ const JointVector& HybridController::step(const Eigen::VectorXd& q, const Eigen:
   // Systems, 2008, §10.4): this step's integrator updates are undone if τ saturates below.
   const Vector6d force_integral_before = integral_force_world_;
   const Vector6d motion_integral_before = integral_motion_world_;
-  // The force integral is kept in W too: what it holds, a model error, turns with W, not with T,
-  // when T turns along the path (the frame turning under it would rotate a held moment onto the
-  // support; docs/hybrid-control.md, "The force integral in W").
+  // The force integral is kept in W, as the motion integral below: what it holds, a model error,
+  // is fixed in W, and T turning along the path under it would rotate a held moment onto the
+  // support (docs/hybrid-control.md, "The force integral in W").
   Vector6d force_integral_task = A.transpose() * integral_force_world_;
   state_.wrench_command =
       forceCommand(command, state_.wrench_task, gains_, dt_, force_integral_task);

@@ -328,12 +328,6 @@ task::HybridTask dataTask(const std::string& name, const Edits& edits = {}) {
   return task::readHybridTask(yaml::Reader::fromString(edited(readText(file), edits), file));
 }
 
-/// tests/hybrid/data/envelope_rim_landing.yaml (sample 157 of the arc campaign) with each
-/// `from` replaced by its `to`.
-task::HybridTask rimLanding(const Edits& edits = {}) {
-  return dataTask("envelope_rim_landing.yaml", edits);
-}
-
 }  // namespace
 
 TEST_CASE("a base landing on its rim at the touch is tipped back flat within the settling") {
@@ -343,12 +337,14 @@ TEST_CASE("a base landing on its rim at the touch is tipped back flat within the
   // to that moment tips the base back flat: f_z max 0.13 N after the settling. Without it (the
   // test below) the integral alone is slower and overshoots onto the other rim: 0.55 N against
   // the 0.39 N bound.
-  requireMet(rimLanding(), sim::HybridRunOptions{});  // the campaign's start, 1 cm up
+  requireMet(dataTask("envelope_rim_landing.yaml"),  // arc sample 157
+             sim::HybridRunOptions{});               // the campaign's start, 1 cm up
 }
 
 TEST_CASE("without the moments' proportional term the base still rocks on its rim at 0.3 s") {
   requireMissed(
-      rimLanding({{"controller:\n", "controller:\n  force: {kp: [0.5, 0.5, 0.5, 0, 0, 0.5]}\n"}}),
+      dataTask("envelope_rim_landing.yaml",
+               {{"controller:\n", "controller:\n  force: {kp: [0.5, 0.5, 0.5, 0, 0, 0.5]}\n"}}),
       sim::HybridRunOptions{});
 }
 
