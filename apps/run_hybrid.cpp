@@ -232,6 +232,7 @@ Json hybridSummary(const task::HybridTask& task, const sim::HybridRunResult& run
     mass["model"] = run.payload_mass_model;
     mass["identified"] = run.payload_mass_identified;
     s["payload_mass"] = mass;
+    s["impact_hold_steps"] = static_cast<double>(run.impact_hold_steps);
   }
   Json sat = Json::object();
   sat["steps"] = static_cast<double>(run.saturated_steps);
@@ -311,9 +312,11 @@ void printHybridTable(const task::HybridTask& task, const sim::HybridRunResult& 
   }
   std::printf("damped least squares active: %ld steps; torque saturation: %ld steps\n",
               run.dls_steps, run.saturated_steps);
-  if (!run.velocity)
+  if (!run.velocity) {
     std::printf("payload mass: model %.3f kg, identified %.3f kg at the end\n",
                 run.payload_mass_model, run.payload_mass_identified);
+    std::printf("force loop held through impacts: %ld steps\n", run.impact_hold_steps);
+  }
   if (run.velocity) {
     const sim::VelocityInterfaceReport& v = *run.velocity;
     std::printf(

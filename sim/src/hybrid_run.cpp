@@ -661,6 +661,7 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
                      (phases.finished() || result.contact_lost || step >= max_steps);
   result.dls_steps = velocity ? velocity->controller().dlsSteps() : controller.dlsSteps();
   if (!velocity) {
+    result.impact_hold_steps = controller.impactHoldSteps();
     result.payload_mass_model = model_payload.inertial.mass;
     result.payload_mass_identified = controller.state().payload_mass;
     result.payload_mass_weight = controller.massFit().weight();

@@ -15,12 +15,21 @@ namespace {
 
 /// Window (m) of arc length searched around the previous step's s for the closest path point.
 constexpr double kPathWindow = 0.05;
-/// The mass fit's gate: a sample enters when the payload's measured acceleration along the
-/// contact is at most this multiple of the commanded one plus the floor (m/s²).
-constexpr double kFitTracking = 2.0;
-constexpr double kFitTrackingFloor = 0.1;
 /// m/s: the friction feed-forward's regularization of the sliding speed.
 constexpr double kSlipSpeed = 1e-3;
+/// The tracking gate of the mass fit and of the force loop: the payload's measured acceleration
+/// follows the command when it is at most this multiple of the commanded one plus the floor
+/// (m/s²); beyond, the payload is in an impact or rocking on its rim.
+constexpr double kTracking = 2.0;
+constexpr double kTrackingFloor = 0.1;
+/// After an impact the force loop holds for this many time constants of the wrench filter: the
+/// filter's memory of the impact decays as e^(−t/τ) (e^(−5) < 1 %).
+constexpr double kImpactMemory = 5.0;
+constexpr double kPi = 3.14159265358979323846;
+
+bool tracking(const Eigen::Vector3d& accel, const Eigen::Vector3d& accel_command) {
+  return accel.norm() <= kTracking * accel_command.norm() + kTrackingFloor;
+}
 
 Eigen::Matrix3d expSo3(const Eigen::Vector3d& w) {
   const double angle = w.norm();
@@ -48,7 +57,9 @@ HybridController::HybridController(const model::RobotModel& robot,
       dof_(model_.dof()),
       estimator_(payload, model_.gravity, dt, gains.force_filter_hz, gains.disturbance_filter_hz),
       redundant_solver_(std::clamp(model_.dof(), 1, kMaxJoints)),
-      mass_fit_(payload.inertial.mass) {
+      mass_fit_(payload.inertial.mass),
+      impact_hold_steps_(
+          static_cast<long>(std::ceil(kImpactMemory / (2 * kPi * gains.force_filter_hz * dt)))) {
   if (dof_ < 6 || dof_ > kMaxJoints) {
     throw std::invalid_argument("the hybrid controller needs an arm of 6 or " +
                                 std::to_string(kMaxJoints) + " joints (this one has " +
@@ -149,6 +160,9 @@ void HybridController::reset(const Eigen::VectorXd& q, const Eigen::VectorXd& qd
   accel_com_untransmitted_world_.setZero();
   estimator_.reset(sensor);
   dls_steps_ = 0;
+  impact_hold_left_ = 0;
+  impact_hold_total_ = 0;
+  state_.force_loop_held = false;
   // The Jacobian-transpose and impedance laws' Cartesian gains act through the task inertia at
   // the start, diagonal in T.
   const Matrix6d A = spatial::rotate6(state_.T_world_task.linear());
@@ -318,11 +332,43 @@ void HybridController::estimateWrench(const Vector6d& sensor, const AxisCommand&
   accel_com_untransmitted_world_ = P_untransmitted_world_ * estimator_.comAcceleration(motion_);
   const Eigen::Vector3d& a_com = accel_com_untransmitted_world_;
   const Eigen::Vector3d a_command = P_untransmitted_world_ * accel_command_world_;
-  if (a_com.norm() > kFitTracking * a_command.norm() + kFitTrackingFloor) return;
+  if (!tracking(a_com, a_command)) return;
   const Eigen::Vector3d residual =
       -(P_untransmitted_world_ * estimator_.wrenchWorldRaw().head<3>());
   mass_fit_.add(residual, a_com);
   estimator_.setMassCorrection(mass_fit_.correction());
+}
+
+void HybridController::holdThroughImpact(const AxisCommand& command) {
+  // In an impact on a plane (a touch, a landing from a bounce) the payload's acceleration along
+  // the normal, which the plane blocks, is far beyond the command, and the estimate carries the
+  // impact and the model's inertial error (m − m̂) a_c at a centre of mass that may be off:
+  // the campaign's 1 cm offset times a touch's 70 N is 0.7 N·m, where the base holds a few
+  // hundredths. Answered, the loop pulls the payload off the plane (the contact lost) or tips it
+  // in the air and it lands on its rim. Along the normal a base rocking on its rim barely moves
+  // (r θ̈), so the moment loop still answers the rim. The hold lasts while the payload's whole
+  // acceleration is off the command (the bounce, the swing the impact started), then for the
+  // wrench filter's memory of it (docs/hybrid-control.md, "Through an impact"). The decoupled
+  // law's command is known here (A a_T + Ȧ V_T, last step); the others have none to compare
+  // with.
+  if (gains_.law != task::ControllerSettings::Law::kDecoupled) return;
+  if (!command.on_plane || !command.force[2]) {
+    impact_hold_left_ = 0;
+    state_.force_loop_held = false;
+    return;
+  }
+  const Eigen::Vector3d normal = state_.T_world_task.linear().col(2);
+  const Eigen::Vector3d a_com = estimator_.comAcceleration(motion_);
+  const bool impact =
+      !tracking(normal * normal.dot(a_com), normal * normal.dot(accel_command_world_));
+  const bool in_aftermath = impact_hold_left_ > 0 && !tracking(a_com, accel_command_world_);
+  if (impact || in_aftermath) {
+    impact_hold_left_ = impact_hold_steps_;
+  } else if (impact_hold_left_ > 0) {
+    --impact_hold_left_;
+  }
+  state_.force_loop_held = impact_hold_left_ > 0;
+  if (state_.force_loop_held) ++impact_hold_total_;
 }
 
 void HybridController::transferMotionIntegral(const Matrix6d& A, const AxisCommand& command) {
@@ -360,6 +406,7 @@ const JointVector& HybridController::step(const Eigen::VectorXd& q, const Eigen:
   state_.payload_mass = mass_fit_.mass();
   state_.wrench_task_raw.noalias() = A.transpose() * estimator_.wrenchWorldRaw();
   state_.wrench_task.noalias() = A.transpose() * estimator_.wrenchWorld();
+  holdThroughImpact(command);
 
   // Motion errors e_T (docs/control-reference.md step 1).
   updateMotionErrors(command);
@@ -376,8 +423,10 @@ const JointVector& HybridController::step(const Eigen::VectorXd& q, const Eigen:
   // is fixed in W, and T turning along the path under it would rotate a held moment onto the
   // support (docs/hybrid-control.md, "The force integral in W").
   Vector6d force_integral_task = A.transpose() * integral_force_world_;
-  state_.wrench_command =
-      forceCommand(command, state_.wrench_task, gains_, dt_, force_integral_task);
+  // Through an impact the loop sees its reference: no proportional term, the integral held.
+  const Vector6d& wrench_fed_back =
+      state_.force_loop_held ? command.wrench_ref : state_.wrench_task;
+  state_.wrench_command = forceCommand(command, wrench_fed_back, gains_, dt_, force_integral_task);
   integral_force_world_.noalias() = A * force_integral_task;
   // The motion integral is kept in W: what it holds, a weight error, is fixed in W while T turns
   // along the path.

@@ -1,6 +1,7 @@
 #include "taskframe/control/hybrid_phases.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace taskframe::control {
@@ -23,7 +24,11 @@ HybridPhases::HybridPhases(const task::HybridTask& task, double dt, ContactLossR
   for (int i = 0; i < 3; ++i)
     untransmitted_force_[i] =
         task::isPlaneContact(task.contact.type) && natural[i] == task::Quantity::kWrench;
-  plane_friction_ = task::isPlaneContact(task.contact.type) ? task.contact.friction : 0.0;
+  plane_contact_ = task::isPlaneContact(task.contact.type);
+  const task::ControllerSettings& c = task.settings.controller;
+  clamp_touch_ = c.law == task::ControllerSettings::Law::kDecoupled &&
+                 c.interface == task::ControllerSettings::Interface::kTorque;
+  plane_friction_ = plane_contact_ ? task.contact.friction : 0.0;
   if (task.contact.type == task::ContactType::kFaceOnPlane)
     support_radius_ = task.settings.scene.payload.radius;
 }
@@ -38,6 +43,10 @@ void HybridPhases::enter(int index, double t, HybridController& controller) {
   if (!timeline_.empty()) timeline_.back().end = t;
   if (index_ >= 0 && !holding_ && isTare(task_.phases[index_].name))
     controller.estimator().endTare();
+  std::array<bool, 6> was_force{};
+  if (index_ >= 0 && index_ < static_cast<int>(task_.phases.size()))
+    for (int i = 0; i < 6; ++i)
+      was_force[i] = task_.phases[index_].artificial[i].quantity == task::Quantity::kWrench;
   index_ = index;
   phase_start_ = t;
   low_force_steps_ = 0;
@@ -56,6 +65,14 @@ void HybridPhases::enter(int index, double t, HybridController& controller) {
   s_ref_ = s_start_;
   for (int i = 0; i < 6; ++i) {
     ref0_[i] = phase.artificial[i].reference.value(0.0, task_.path_speed.speedAt(0.0));
+    // With the decoupled torque law an axis that becomes force-controlled (a touch) ramps up
+    // from the measured wrench toward its reference, never from beyond it: a measurement past
+    // the reference at a touch is the impact's, the estimate's inertial error (m − m̂) a_c
+    // included, not a contact force the reference should start from (docs/hybrid-control.md,
+    // "Phases").
+    if (clamp_touch_ && phase.artificial[i].quantity == task::Quantity::kWrench && !was_force[i])
+      wrench_start_[i] =
+          std::clamp(wrench_start_[i], std::min(0.0, ref0_[i]), std::max(0.0, ref0_[i]));
   }
 }
 
@@ -125,6 +142,7 @@ const AxisCommand& HybridPhases::update(double t, HybridController& controller) 
   for (int i = 0; i < 3; ++i)
     command_.untransmitted_force[i] = phase.in_contact && untransmitted_force_[i];
   command_.friction = phase.in_contact ? plane_friction_ : 0.0;
+  command_.on_plane = phase.in_contact && plane_contact_;
   command_.support_radius = phase.in_contact ? support_radius_ : 0.0;
   for (int i = 0; i < 6; ++i) {
     const task::ArtificialConstraint& a = phase.artificial[i];

@@ -1,5 +1,7 @@
 #include "taskframe/task/hybrid_task.hpp"
 
+#include <cmath>
+
 namespace taskframe::task {
 
 Eigen::Matrix3d TaskFrameSpec::rotationAt(const PathPoint& point) const {
@@ -69,6 +71,20 @@ bool conditionHolds(const Condition& c, double phase_time, bool path_end,
       return true;
   }
   return false;
+}
+
+double rigidContactForceIntegral(double kp, double filter_hz, double dt) {
+  constexpr double kPi = 3.14159265358979323846;
+  const double tau = 1.0 / (2 * kPi * filter_hz);
+  // The phase the filter and the delay cost grows monotonically with ω: bisect for π/6.
+  auto lag = [&](double w) { return std::atan(w * tau) + 2 * dt * w; };
+  double lo = 0, hi = 1.0;
+  while (lag(hi) < kPi / 6) hi *= 2;
+  for (int k = 0; k < 100; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (lag(mid) < kPi / 6 ? lo : hi) = mid;
+  }
+  return std::sqrt(1 - kp * kp) * 0.5 * (lo + hi);
 }
 
 }  // namespace taskframe::task

@@ -866,6 +866,22 @@ void checkJointCount(const Reader& r, const YAML::Node& root, const HybridTask& 
   }
 }
 
+/// The decoupled torque law's K_I on the normal force of a rigid plane, unless the file gives
+/// `controller.force.ki` (docs/hybrid-control.md, "Default gains").
+void deriveNormalForceIntegral(const Reader& r, const YAML::Node& root, HybridTask& task) {
+  ControllerSettings& c = task.settings.controller;
+  if (c.law != ControllerSettings::Law::kDecoupled ||
+      c.interface != ControllerSettings::Interface::kTorque)
+    return;
+  if (!isPlaneContact(task.contact.type) || task.settings.scene.plane.stiffness) return;
+  if (auto controller = r.optional(root, "controller"))
+    if (auto force = r.optional(*controller, "force"))
+      if (r.optional(*force, "ki")) return;
+  if (!(c.force_kp[2] >= 0 && c.force_kp[2] < 1)) return;  // the law needs K_P < 1 (ibid.)
+  const double period = c.rate ? 1.0 / *c.rate : task.settings.sim.dt;
+  c.force_ki[2] = rigidContactForceIntegral(c.force_kp[2], c.force_filter_hz, period);
+}
+
 }  // namespace
 
 HybridTask readHybridTask(const Reader& r) {
@@ -924,6 +940,7 @@ HybridTask readHybridTask(const Reader& r) {
                                   task.contact, task.settings.scene.plane.pose());
 
   checkContactScene(r, root, task);
+  deriveNormalForceIntegral(r, root, task);
 
   const YAML::Node constraints = r.require(root, "constraints", "the task");
   r.expectKeys(constraints, "constraints", {"natural", "artificial"});

@@ -5,14 +5,15 @@
 # on Bullet's ground truth. No sample may be refused (exit 2) or crash (exit 3); at least MIN_OK
 # of the 20 must meet every target. MIN_OK is the figure measured last (16 when the subset was
 # added, 17 with the integral held as a wrench and the mass fit, 18 with the curves' speed
-# limit), not the issue's bar (all of them): a regression of the controller or the plant turns
+# limit, 20 with the touch's clamped blend, the hold through impacts and the rigid normal's
+# derived K_I): a regression of the controller or the plant turns
 # it red, and docs/hybrid-control.md, "The envelope, measured", says which samples still miss and
 # why.
 #   envelope_subset_test.sh TASKFRAME SOURCE_DIR
 set -euo pipefail
 exe=$1
 source_dir=$2
-min_ok=18
+min_ok=20
 out=$(mktemp -d "${TMPDIR:-/tmp}/taskframe-envelope.XXXXXX")
 trap 'rm -rf "$out"' EXIT
 set +e

@@ -106,11 +106,13 @@ TEST_CASE("a light normal force (f_z -4 N, -2 N) keeps the base flat on the plan
   requireEnvelope({{"f_z: -10", "f_z: -2"}});
 }
 
-TEST_CASE("without the force axes' damping the light-force task loses the contact") {
-  // The control experiment of the test above: the same task with force.kd = 0 (Khatib's −Λ K_vf ẋ
-  // removed) rocks on the base's rim and fails.
+TEST_CASE("without the force axes' damping the light-force task rocks on the base's rim") {
+  // The control experiment of the test above: the same task at −2 N with force.kd = 0 (Khatib's
+  // −Λ K_vf ẋ removed) rocks on the base's rim and fails (f_z max 4.5 N). At −4 N it meets the
+  // targets since the touch's force reference starts from its reference (docs/hybrid-control.md,
+  // "Phases"): no rim to rock on after the touch.
   const task::HybridTask task =
-      variant({{"f_z: -10", "f_z: -4"}, {"sim: {", "controller: {force: {kd: 0}}\nsim: {"}});
+      variant({{"f_z: -10", "f_z: -2"}, {"sim: {", "controller: {force: {kd: 0}}\nsim: {"}});
   const sim::HybridRunResult run = sim::runHybrid(task, shortOptions(-1));
   CHECK_FALSE(envelopeTargets(task, run).met);
 }
@@ -356,6 +358,34 @@ TEST_CASE("a light payload on a 1 cm base stays flat through the corner: force i
   // there and stayed tipped while the integral converged again at the rate the rim allows
   // (tilt max 1.9°, f_z rms 0.061 N). Kept in W: tilt max 0.034°, f_z rms 0.030 N.
   requireMet(dataTask("envelope_corner_turn.yaml"), sim::HybridRunOptions{});
+}
+
+TEST_CASE("a touch's impact is not where the force reference starts: the base lands flat") {
+  // Sample 325 of the envelope campaign (tests/hybrid/data/envelope_touch_impact.yaml;
+  // docs/hybrid-control.md, "Phases"): 1.42 kg touches at 1 cm/s, a 43 N impact, and at the
+  // switch the filtered estimate reads f_z −15.4 N and moments (−0.42, 0.30) N·m against the
+  // support's 0.039 N·m. The slide's references blended from those values pressed the base onto
+  // its rim and lifted the payload off the plane for 38 ms: f_z max 0.63 N after the settling
+  // (bound 0.3 N). Started between 0 and the reference: f_z max 0.09 N.
+  requireMet(dataTask("envelope_touch_impact.yaml"), sim::HybridRunOptions{});
+}
+
+TEST_CASE("through a touch's impact the force loop holds: the payload stays on the plane") {
+  // Sample 128 of the envelope campaign (tests/hybrid/data/envelope_touch_hold.yaml;
+  // docs/hybrid-control.md, "Through an impact"): 3.94 kg touches at 1 cm/s, a 67 N impact, and
+  // the estimate reads f_z −29 N against the −1.12 N reference, most of it the model's inertial
+  // error (m − m̂) a_c of the deceleration. Answered, the loop's error of +28 N pulled the payload
+  // off the plane and the contact was lost. Held (no proportional term, the integral frozen)
+  // until the payload follows the command again and the filter has forgotten it: f_z max
+  // 0.03 N. The hold is the impact's only: a few filter memories, not the slide.
+  const task::HybridTask task = dataTask("envelope_touch_hold.yaml");
+  const sim::HybridRunResult run = sim::runHybrid(task, sim::HybridRunOptions{});
+  REQUIRE_FALSE(run.refusal);
+  const Verdict v = envelopeTargets(task, run);
+  INFO(v.why);
+  CHECK(v.met);
+  CHECK(run.impact_hold_steps > 0);
+  CHECK(run.impact_hold_steps <= 100);
 }
 
 namespace {

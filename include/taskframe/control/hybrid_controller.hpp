@@ -60,6 +60,11 @@ struct ControllerState {
   /// kg, the payload's mass the controller uses: its model's, plus what it has identified in
   /// contact (PayloadMassFit; the decoupled law on a frictionless plane).
   double payload_mass = 0;
+  /// An impact on a plane: the payload's acceleration along the normal far beyond the command
+  /// (decoupled law). The force loop holds (no proportional term, the integral frozen) until the
+  /// payload follows the command again and the wrench filter has forgotten it
+  /// (docs/hybrid-control.md, "Through an impact").
+  bool force_loop_held = false;
   bool saturated = false;  ///< τ exceeded a joint's tau_max (the integrators held this step)
   bool finite = true;      ///< false when a NaN or Inf appeared (the runner stops)
 };
@@ -114,6 +119,8 @@ class HybridController {
   const JointVector& postureAcceleration() const { return qdd_posture_; }
   /// Steps in which damped least squares was active since reset.
   long dlsSteps() const { return dls_steps_; }
+  /// Steps in which the force loop held through an impact since reset.
+  long impactHoldSteps() const { return impact_hold_total_; }
   /// The payload's pose and motion at the last step (its acceleration from the q̇ difference).
   const PayloadMotion& payloadMotion() const { return motion_; }
 
@@ -142,6 +149,9 @@ class HybridController {
   /// The wrench estimate of this step, and with it the fit of the payload's mass: the force
   /// directions the contact cannot transmit (AxisCommand::untransmitted_force) in W.
   void estimateWrench(const Vector6d& sensor, const AxisCommand& command);
+  /// Sets state().force_loop_held: through an impact along a plane's normal, its aftermath and
+  /// the wrench filter's memory of it.
+  void holdThroughImpact(const AxisCommand& command);
   /// q̈* = J_o⁻¹ b (DLS near singularities), or for 7 joints J̄ b + (I − J̄ J_o) q̈₀.
   void resolveAcceleration(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Vector6d& b);
 
@@ -187,6 +197,9 @@ class HybridController {
   JointVector tau_last_finite_;  // the last finite command (N·m)
   double s_hint_ = 0;
   long dls_steps_ = 0;
+  long impact_hold_steps_;     // the hold after an impact: kImpactMemory filter time constants
+  long impact_hold_left_ = 0;  // steps of it still to go
+  long impact_hold_total_ = 0;
   ControllerState state_;
 };
 

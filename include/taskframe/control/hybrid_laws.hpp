@@ -36,6 +36,9 @@ struct AxisCommand {
   /// it is > 0 the decoupled law feeds the sliding friction forward (docs/hybrid-control.md,
   /// "Friction feed-forward").
   double friction = 0;
+  /// In contact on a plane (its normal T's z), which blocks the payload's motion along the
+  /// normal: an acceleration there is an impact (HybridController's hold).
+  bool on_plane = false;
   /// In contact with a face on a plane: the radius of the face (m), whose support bounds the
   /// moments about T's x and y to |f_z| r; 0 otherwise (see forceCommand).
   double support_radius = 0;

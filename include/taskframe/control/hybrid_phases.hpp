@@ -86,6 +86,10 @@ class HybridPhases {
   AxisCommand command_;
   /// The translational axes whose natural constraint (of the contact model) is f_i = 0.
   std::array<bool, 3> untransmitted_force_{};
+  bool plane_contact_ = false;  ///< a face or a point on a plane (AxisCommand::on_plane)
+  /// The decoupled torque law: a touch's force reference ramps up from the measured wrench
+  /// clamped between 0 and the reference (enter()).
+  bool clamp_touch_ = false;
   /// The contact's Coulomb coefficient on a plane contact, else 0 (AxisCommand::friction).
   double plane_friction_ = 0;
   /// The face's radius (m) on a face-on-plane contact, else 0 (AxisCommand::support_radius).

@@ -191,7 +191,9 @@ struct ControllerSettings {
   /// Dimensionless, on force axes. On the moments of a face on a plane it acts only while the
   /// base is on its rim (rim_fraction).
   Vector6d force_kp = Vector6d::Constant(0.5);
-  Vector6d force_ki = Vector6d::Constant(20.0);  ///< 1/s, on force axes
+  /// 1/s, on force axes. Where the file gives none, the normal force of a rigid plane contact
+  /// (the decoupled torque law) gets rigidContactForceIntegral instead (readHybridTask).
+  Vector6d force_ki = Vector6d::Constant(20.0);
   /// 1/s, on force axes: a_T = −K_vf V_T there (Khatib 1987, §5: the force-controlled
   /// directions get velocity damping), zero on a rigid contact, it damps a payload that rocks on
   /// its rim or a compliant contact. Defaults (docs/hybrid-control.md, "Default gains"): on the
@@ -284,6 +286,16 @@ struct HybridSettings {
   SensorSettings sensor;
   SimSettings sim;
 };
+
+/// The force loop's K_I (1/s) along a direction in which the contact is rigid, the normal of a
+/// rigid plane: with the decoupled law the contact wrench follows the command in the same step
+/// (F = F* + δ), so the loop F* = F_d + K_P e + K_I ∫ e sees F only through the estimate's
+/// first-order filter (cut-off `filter_hz`) and a delay of two control periods `dt` (the
+/// sensor's sample and the command's hold). K_I = √(1 − K_P²) ω_c puts the PI's crossover at
+/// ω_c, where the PI's own phase is −acos(K_P); ω_c is where the filter and the delay cost 30°,
+/// atan(ω_c / (2π f_c)) + 2 dt ω_c = π/6, which leaves a phase margin of 60° + asin(K_P) (90° at
+/// K_P = 0.5). docs/hybrid-control.md, "Default gains". Requires 0 ≤ kp < 1.
+double rigidContactForceIntegral(double kp, double filter_hz, double dt);
 
 /// The top-level keys of a hybrid task that readHybridSettings reads.
 inline constexpr const char* kHybridSettingsSections[] = {"scene", "controller", "sensor", "sim"};

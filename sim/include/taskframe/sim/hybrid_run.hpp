@@ -150,6 +150,7 @@ struct HybridRunResult {
   int collision_link = -1;       ///< the arm's body that touched the environment (the run stopped)
   double collision_at = -1;      ///< s
   long dls_steps = 0;
+  long impact_hold_steps = 0;  ///< steps the force loop held through an impact (torque law)
   /// kg, the payload's mass in the controller's model and as it identified it by the run's end
   /// (torque law; 0 in velocity-interface runs).
   double payload_mass_model = 0, payload_mass_identified = 0;

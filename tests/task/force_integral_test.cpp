@@ -1,0 +1,87 @@
+// The normal force's K_I on a rigid plane (task::rigidContactForceIntegral; docs/hybrid-control.md,
+// "Default gains"): checked against the loop's frequency response computed here on its own, and
+// where readHybridTask applies it.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <complex>
+#include <fstream>
+#include <iterator>
+#include <numbers>
+
+#include "taskframe/task/hybrid_task_reader.hpp"
+#include "taskframe/yaml/reader.hpp"
+
+using namespace taskframe;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+/// The open loop of the force axis, L(jω) = (K_P + K_I / jω) e^{−2jω dt} / (1 + jω τ).
+std::complex<double> openLoop(double w, double kp, double ki, double filter_hz, double dt) {
+  const std::complex<double> jw(0, w);
+  const double tau = 1 / (2 * kPi * filter_hz);
+  return (kp + ki / jw) * std::exp(-2.0 * dt * jw) / (1.0 + tau * jw);
+}
+
+/// Degrees: 180° + arg L at the crossover |L| = 1 (|L| falls monotonically here: bisection).
+double phaseMargin(double kp, double ki, double filter_hz, double dt) {
+  double lo = 1e-3, hi = 1e5;
+  for (int k = 0; k < 200; ++k) {
+    const double mid = std::sqrt(lo * hi);
+    (std::abs(openLoop(mid, kp, ki, filter_hz, dt)) > 1 ? lo : hi) = mid;
+  }
+  const std::complex<double> L = openLoop(lo, kp, ki, filter_hz, dt);
+  // arg L unwrapped: the PI's phase, the filter's and the delay's, each continuous in ω.
+  const double tau = 1 / (2 * kPi * filter_hz);
+  const double arg = std::atan2(-ki / lo, kp) - std::atan(lo * tau) - 2 * dt * lo;
+  REQUIRE(std::abs(std::remainder(arg - std::arg(L), 2 * kPi)) < 1e-9);
+  return 180 + arg * 180 / kPi;
+}
+
+task::HybridTask slideWith(const std::string& from, const std::string& to) {
+  const std::string file = std::string(TASKFRAME_SOURCE_DIR) + "/tasks/cylinder_slide.yaml";
+  std::ifstream in(file);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (!from.empty()) {
+    const std::size_t at = text.find(from);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, from.size(), to);
+  }
+  return task::readHybridTask(yaml::Reader::fromString(text, file));
+}
+
+}  // namespace
+
+TEST_CASE("the rigid normal's K_I puts the filter and the delay's lag at 30° at its crossover") {
+  for (const double kp : {0.0, 0.5, 0.8}) {
+    for (const double filter_hz : {20.0, 50.0, 200.0}) {
+      const double dt = 1e-3;
+      const double ki = task::rigidContactForceIntegral(kp, filter_hz, dt);
+      const double w_c = ki / std::sqrt(1 - kp * kp);
+      INFO("K_P " << kp << ", " << filter_hz << " Hz: K_I " << ki << " 1/s");
+      CHECK(std::atan(w_c / (2 * kPi * filter_hz)) + 2 * dt * w_c == Approx(kPi / 6));
+      // The loop's own phase margin: 60° + asin(K_P) if |H| were 1 at ω_c; the filter's gain
+      // below 1 there moves the crossover down, by a few degrees either way.
+      const double margin = phaseMargin(kp, ki, filter_hz, dt);
+      CHECK(margin == Approx(60 + std::asin(kp) * 180 / kPi).margin(6));
+    }
+  }
+  // The shipped default: 50 Hz at 1 kHz with K_P = 0.5.
+  CHECK(task::rigidContactForceIntegral(0.5, 50, 1e-3) == Approx(89.5).margin(0.5));
+}
+
+TEST_CASE("the rigid normal's K_I is the default where the file gives none") {
+  const double derived = task::rigidContactForceIntegral(0.5, 50, 1e-3);
+  const task::HybridTask slide = slideWith("", "");
+  CHECK(slide.settings.controller.force_ki[2] == derived);
+  CHECK(slide.settings.controller.force_ki[3] == 20);  // the moments keep theirs
+  // Written, it wins; on a compliant plane, or on the velocity interface, the default stays.
+  CHECK(slideWith("sim: {", "controller: {force: {ki: 30}}\nsim: {")
+            .settings.controller.force_ki[2] == 30);
+  CHECK(slideWith("plane: {height: 0.0, friction: 0.0}",
+                  "plane: {height: 0.0, friction: 0.0, stiffness: 3.0e6}")
+            .settings.controller.force_ki[2] == 20);
+  CHECK(slideWith("sim: {", "controller: {interface: velocity}\nsim: {")
+            .settings.controller.force_ki[2] == 20);
+}
