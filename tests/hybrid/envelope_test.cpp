@@ -109,8 +109,8 @@ TEST_CASE("a light normal force (f_z -4 N, -2 N) keeps the base flat on the plan
 TEST_CASE("without the force axes' damping the light-force task rocks on the base's rim") {
   // The control experiment of the test above: the same task at −2 N with force.kd = 0 (Khatib's
   // −Λ K_vf ẋ removed) rocks on the base's rim and fails (f_z max 4.5 N). At −4 N it meets the
-  // targets since the touch's force reference starts from its reference (docs/hybrid-control.md,
-  // "Phases"): no rim to rock on after the touch.
+  // targets since the touch's force reference starts between 0 and its reference
+  // (docs/hybrid-control.md, "Phases"): no rim to rock on after the touch.
   const task::HybridTask task =
       variant({{"f_z: -10", "f_z: -2"}, {"sim: {", "controller: {force: {kd: 0}}\nsim: {"}});
   const sim::HybridRunResult run = sim::runHybrid(task, shortOptions(-1));
@@ -373,11 +373,12 @@ TEST_CASE("a touch's impact is not where the force reference starts: the base la
 TEST_CASE("through a touch's impact the force loop holds: the payload stays on the plane") {
   // Sample 128 of the envelope campaign (tests/hybrid/data/envelope_touch_hold.yaml;
   // docs/hybrid-control.md, "Through an impact"): 3.94 kg touches at 1 cm/s, a 67 N impact, and
-  // the estimate reads f_z −29 N against the −1.12 N reference, most of it the model's inertial
-  // error (m − m̂) a_c of the deceleration. Answered, the loop's error of +28 N pulled the payload
-  // off the plane and the contact was lost. Held (no proportional term, the integral frozen)
-  // until the payload follows the command again and the filter has forgotten it: f_z max
-  // 0.03 N. The hold is the impact's only: a few filter memories, not the slide.
+  // the estimate reads f_z −29 N against the −1.12 N reference: the impact through the filter
+  // and the model's inertial error (m − m̂) a_c of the deceleration. Answered, the loop's error
+  // of +28 N pulled the payload off the plane and the contact was lost. Held (no proportional
+  // term, the integral frozen) until the payload follows the command again and the filter has
+  // forgotten it: f_z max 0.03 N. The hold is the impact's only: a few filter memories, not the
+  // slide.
   const task::HybridTask task = dataTask("envelope_touch_hold.yaml");
   const sim::HybridRunResult run = sim::runHybrid(task, sim::HybridRunOptions{});
   REQUIRE_FALSE(run.refusal);
