@@ -25,10 +25,13 @@ constexpr double kTrackingFloor = 0.1;
 /// After an impact the force loop holds for this many time constants of the wrench filter: the
 /// filter's memory of the impact decays as e^(−t/τ) (e^(−5) < 1 %).
 constexpr double kImpactMemory = 5.0;
-constexpr double kPi = 3.14159265358979323846;
 
+/// |a| ≤ kTracking |a_cmd| + kTrackingFloor, for a magnitude or a vector.
+bool tracking(double accel, double accel_command) {
+  return std::abs(accel) <= kTracking * std::abs(accel_command) + kTrackingFloor;
+}
 bool tracking(const Eigen::Vector3d& accel, const Eigen::Vector3d& accel_command) {
-  return accel.norm() <= kTracking * accel_command.norm() + kTrackingFloor;
+  return tracking(accel.norm(), accel_command.norm());
 }
 
 Eigen::Matrix3d expSo3(const Eigen::Vector3d& w) {
@@ -58,8 +61,8 @@ HybridController::HybridController(const model::RobotModel& robot,
       estimator_(payload, model_.gravity, dt, gains.force_filter_hz, gains.disturbance_filter_hz),
       redundant_solver_(std::clamp(model_.dof(), 1, kMaxJoints)),
       mass_fit_(payload.inertial.mass),
-      impact_hold_steps_(
-          static_cast<long>(std::ceil(kImpactMemory / (2 * kPi * gains.force_filter_hz * dt)))) {
+      impact_hold_steps_(static_cast<long>(
+          std::ceil(kImpactMemory * lowPassTimeConstant(gains.force_filter_hz) / dt))) {
   if (dof_ < 6 || dof_ > kMaxJoints) {
     throw std::invalid_argument("the hybrid controller needs an arm of 6 or " +
                                 std::to_string(kMaxJoints) + " joints (this one has " +
@@ -359,8 +362,7 @@ void HybridController::holdThroughImpact(const AxisCommand& command) {
   }
   const Eigen::Vector3d normal = state_.T_world_task.linear().col(2);
   const Eigen::Vector3d a_com = estimator_.comAcceleration(motion_);
-  const bool impact =
-      !tracking(normal * normal.dot(a_com), normal * normal.dot(accel_command_world_));
+  const bool impact = !tracking(normal.dot(a_com), normal.dot(accel_command_world_));
   const bool in_aftermath = impact_hold_left_ > 0 && !tracking(a_com, accel_command_world_);
   if (impact || in_aftermath) {
     impact_hold_left_ = impact_hold_steps_;

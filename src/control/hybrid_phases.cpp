@@ -1,7 +1,6 @@
 #include "taskframe/control/hybrid_phases.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 
 namespace taskframe::control {
@@ -43,10 +42,6 @@ void HybridPhases::enter(int index, double t, HybridController& controller) {
   if (!timeline_.empty()) timeline_.back().end = t;
   if (index_ >= 0 && !holding_ && isTare(task_.phases[index_].name))
     controller.estimator().endTare();
-  std::array<bool, 6> was_force{};
-  if (index_ >= 0 && index_ < static_cast<int>(task_.phases.size()))
-    for (int i = 0; i < 6; ++i)
-      was_force[i] = task_.phases[index_].artificial[i].quantity == task::Quantity::kWrench;
   index_ = index;
   phase_start_ = t;
   low_force_steps_ = 0;
@@ -70,7 +65,9 @@ void HybridPhases::enter(int index, double t, HybridController& controller) {
     // the reference at a touch is the impact's, the estimate's inertial error (m − m̂) a_c
     // included, not a contact force the reference should start from (docs/hybrid-control.md,
     // "Phases").
-    if (clamp_touch_ && phase.artificial[i].quantity == task::Quantity::kWrench && !was_force[i])
+    // command_ is still the last step's: its S_f is what the controller force-controlled so far.
+    if (clamp_touch_ && phase.artificial[i].quantity == task::Quantity::kWrench &&
+        !command_.force[i])
       wrench_start_[i] =
           std::clamp(wrench_start_[i], std::min(0.0, ref0_[i]), std::max(0.0, ref0_[i]));
   }

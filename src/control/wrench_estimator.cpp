@@ -1,10 +1,13 @@
 #include "taskframe/control/wrench_estimator.hpp"
 
+#include <numbers>
+
 namespace taskframe::control {
 
+double lowPassTimeConstant(double cutoff_hz) { return 1.0 / (2.0 * std::numbers::pi * cutoff_hz); }
+
 double lowPassAlpha(double dt, double cutoff_hz) {
-  constexpr double kPi = 3.14159265358979323846;
-  return dt / (dt + 1.0 / (2.0 * kPi * cutoff_hz));
+  return dt / (dt + lowPassTimeConstant(cutoff_hz));
 }
 
 WrenchEstimator::WrenchEstimator(const GrippedPayload& payload, const Eigen::Vector3d& gravity,

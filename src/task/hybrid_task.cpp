@@ -1,6 +1,7 @@
 #include "taskframe/task/hybrid_task.hpp"
 
 #include <cmath>
+#include <numbers>
 
 namespace taskframe::task {
 
@@ -74,7 +75,7 @@ bool conditionHolds(const Condition& c, double phase_time, bool path_end,
 }
 
 double rigidContactForceIntegral(double kp, double filter_hz, double dt) {
-  constexpr double kPi = 3.14159265358979323846;
+  constexpr double kPi = std::numbers::pi;
   const double tau = 1.0 / (2 * kPi * filter_hz);
   // The phase the filter and the delay cost grows monotonically with ω: bisect for π/6.
   auto lag = [&](double w) { return std::atan(w * tau) + 2 * dt * w; };

@@ -6,9 +6,8 @@
 # of the 20 must meet every target. MIN_OK is the figure measured last (16 when the subset was
 # added, 17 with the integral held as a wrench and the mass fit, 18 with the curves' speed
 # limit, 20 with the touch's clamped blend, the hold through impacts and the rigid normal's
-# derived K_I): a regression of the controller or the plant turns
-# it red, and docs/hybrid-control.md, "The envelope, measured", says which samples still miss and
-# why.
+# derived K_I): a regression of the controller or the plant turns it red, and
+# docs/hybrid-control.md, "The envelope campaign", says which samples still miss and why.
 #   envelope_subset_test.sh TASKFRAME SOURCE_DIR
 set -euo pipefail
 exe=$1

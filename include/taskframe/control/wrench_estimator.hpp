@@ -26,7 +26,9 @@ struct PayloadMotion {
   Vector6d accel_world_o = Vector6d::Zero();            ///< [a; ω̇] of the payload at o_T
 };
 
-/// First-order low-pass by backward Euler, y += α (x − y): α = dt / (dt + 1/(2π f_c)).
+/// The time constant τ = 1/(2π f_c) (s) of a first-order low-pass with cut-off f_c (Hz).
+double lowPassTimeConstant(double cutoff_hz);
+/// First-order low-pass by backward Euler, y += α (x − y): α = dt / (dt + τ).
 double lowPassAlpha(double dt, double cutoff_hz);
 
 class WrenchEstimator {
