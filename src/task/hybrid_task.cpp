@@ -88,4 +88,6 @@ double rigidContactForceIntegral(double kp, double filter_hz, double dt) {
   return std::sqrt(1 - kp * kp) * 0.5 * (lo + hi);
 }
 
+double forceRotationDamping(double dt) { return 1.0 / (4 * dt); }
+
 }  // namespace taskframe::task

@@ -866,19 +866,26 @@ void checkJointCount(const Reader& r, const YAML::Node& root, const HybridTask& 
   }
 }
 
-/// The decoupled torque law's K_I on the normal force of a rigid plane, unless the file gives
-/// `controller.force.ki` (docs/hybrid-control.md, "Default gains").
-void deriveNormalForceIntegral(const Reader& r, const YAML::Node& root, HybridTask& task) {
+/// Whether the file writes `controller.force.<key>`.
+bool writesForceGain(const Reader& r, const YAML::Node& root, const char* key) {
+  if (auto controller = r.optional(root, "controller"))
+    if (auto force = r.optional(*controller, "force")) return r.optional(*force, key).has_value();
+  return false;
+}
+
+/// The decoupled torque law's force gains on a plane contact derived from the loop where the
+/// file gives none (docs/hybrid-control.md, "Default gains"): the damping K_vf on the rotations,
+/// and K_I on the normal force of a rigid plane.
+void deriveForceGains(const Reader& r, const YAML::Node& root, HybridTask& task) {
   ControllerSettings& c = task.settings.controller;
   if (c.law != ControllerSettings::Law::kDecoupled ||
-      c.interface != ControllerSettings::Interface::kTorque)
+      c.interface != ControllerSettings::Interface::kTorque || !isPlaneContact(task.contact.type))
     return;
-  if (!isPlaneContact(task.contact.type) || task.settings.scene.plane.stiffness) return;
-  if (auto controller = r.optional(root, "controller"))
-    if (auto force = r.optional(*controller, "force"))
-      if (r.optional(*force, "ki")) return;
+  const double period = task.settings.sim.dt;  // the torque interface runs every physics step
+  if (!writesForceGain(r, root, "kd"))
+    c.force_kd.tail<3>().setConstant(forceRotationDamping(period));
+  if (task.settings.scene.plane.stiffness || writesForceGain(r, root, "ki")) return;
   if (!(c.force_kp[2] >= 0 && c.force_kp[2] < 1)) return;  // the law needs K_P < 1 (ibid.)
-  const double period = c.rate ? 1.0 / *c.rate : task.settings.sim.dt;
   c.force_ki[2] = rigidContactForceIntegral(c.force_kp[2], c.force_filter_hz, period);
 }
 
@@ -940,7 +947,7 @@ HybridTask readHybridTask(const Reader& r) {
                                   task.contact, task.settings.scene.plane.pose());
 
   checkContactScene(r, root, task);
-  deriveNormalForceIntegral(r, root, task);
+  deriveForceGains(r, root, task);
 
   const YAML::Node constraints = r.require(root, "constraints", "the task");
   r.expectKeys(constraints, "constraints", {"natural", "artificial"});

@@ -286,40 +286,17 @@ TEST_CASE(
   // Modelled on sample 210 of the envelope campaign (docs/hybrid-control.md, "Default gains"):
   // 2 kg on a 1.5 cm base pressed at −5.92 N (the support holds |f_z| r = 0.089 N·m), gripped at
   // its top face. The touch puts the base on its rim; the force axes' damping −K_vf V_T is what
-  // brings it back flat. With the motion axes' K_d = 3 ω_m = 75/s the rocking is gone before the
-  // 0.3 s of settling end (f_z max 0.03 N); with the former 40/s it still rocks then (0.64 N
-  // against the 0.59 N bound: the test below).
-  REQUIRE(variant(kHeavyNarrowBase).settings.controller.force_kd[3] == 75.0);
+  // brings it back flat. With the motion axes' K_d = 3 ω_m = 75/s the rocking was gone before the
+  // 0.3 s of settling ended (f_z max 0.047 N), and with the loop's 1 / (4 dt) = 250/s it is; with
+  // the former 40/s it still rocks then (0.64 N against the 0.59 N bound: the test below).
+  REQUIRE(variant(kHeavyNarrowBase).settings.controller.force_kd[3] ==
+          task::forceRotationDamping(1e-3));
   requireEnvelope(kHeavyNarrowBase);
 }
 
 TEST_CASE("with the force axes' former damping (40/s) the heavy payload still rocks at 0.3 s") {
   // The control experiment of the test above: the same task with controller.force.kd = 40.
   requireMissedWith(kHeavyNarrowBase, "{force: {kd: 40}}");
-}
-
-/// Sample 216's payload, force and speed on tasks/cylinder_slide.yaml (the two tests below).
-const Edits kTallNarrowBase = {
-    {"f_z: -10", "f_z: -2.26"},
-    {"radius: 0.04, height: 0.12, mass: 0.8", "radius: 0.019, height: 0.21, mass: 0.32"},
-    {"grasp: {xyz: [0, 0, 0.06], rpy: [3.141592653589793, 0, 0]}", "grasp: top-face"},
-    {"speed: 0.05, accel: 0.25", "speed: 0.072, accel: 0.12"}};
-
-TEST_CASE("a tall light payload on a narrow base: no rocking cycle of the moment loop") {
-  // Modelled on sample 216 of the envelope campaign (docs/hybrid-control.md, "Default gains"):
-  // 0.32 kg, 21 cm tall, on a 1.9 cm base pressed at −2.26 N (the support holds 0.043 N·m). The
-  // moments' proportional term acts only while the base is on its rim; with it on every step
-  // (the test below) the base rocks from rim to rim at about 40 Hz for the whole slide, m_x
-  // swinging over the whole capacity, and f_z's error follows it.
-  requireEnvelope(kTallNarrowBase);
-}
-
-TEST_CASE("with the moments' proportional term while flat too the tall payload rocks") {
-  // The control experiment of the test above: the proportional term on every step, not only
-  // while the base is on its rim (ControllerSettings::rim_fraction = 0).
-  task::HybridTask task = variant(kTallNarrowBase);
-  task.settings.controller.rim_fraction = 0;
-  requireMissed(task);
 }
 
 namespace {
@@ -336,8 +313,8 @@ TEST_CASE("a base landing on its rim at the touch is tipped back flat within the
   // 0.28 kg on a 2.3 cm base at −3.91 N, the model's payload 46 % light: the touch puts the base
   // on its rim, where the measured moment is the support's whole capacity. The moments'
   // proportional term acts there (the estimate's centre of pressure beyond 0.7 r), and its answer
-  // to that moment tips the base back flat: f_z max 0.13 N after the settling. Without it (the
-  // test below) the integral alone is slower and overshoots onto the other rim: 0.55 N against
+  // to that moment tips the base back flat: f_z max 0.037 N after the settling. Without it (the
+  // test below) the integral alone is slower and overshoots onto the other rim: 0.47 N against
   // the 0.39 N bound.
   requireMet(dataTask("envelope_rim_landing.yaml"),  // arc sample 157
              sim::HybridRunOptions{});               // the campaign's start, 1 cm up
@@ -348,6 +325,24 @@ TEST_CASE("without the moments' proportional term the base still rocks on its ri
       dataTask("envelope_rim_landing.yaml",
                {{"controller:\n", "controller:\n  force: {kp: [0.5, 0.5, 0.5, 0, 0, 0.5]}\n"}}),
       sim::HybridRunOptions{});
+}
+
+TEST_CASE("a tall heavy payload on a narrow base: no moment term while the base is flat") {
+  // Sample 193 of the spline campaign (tests/hybrid/data/envelope_flat_moments.yaml;
+  // docs/hybrid-control.md, "Default gains"): 3.0 kg, 23.6 cm tall, on a 2.3 cm base at −1.94 N
+  // (the support holds 0.045 N·m), 0.19 m/s. The moments' proportional term acts only while the
+  // base is on its rim: f_z max 0.22 N after the settling. With it on every step (the test
+  // below) it turns the estimate's fast content into commanded moment while the base is flat,
+  // and the base goes from rim to rim 0.38 s into the slide: 0.34 N against the 0.3 N bound.
+  requireMet(dataTask("envelope_flat_moments.yaml"), sim::HybridRunOptions{});
+}
+
+TEST_CASE("with the moments' proportional term while flat too the tall payload rocks") {
+  // The control experiment of the test above: the term on every step
+  // (ControllerSettings::rim_fraction = 0).
+  task::HybridTask task = dataTask("envelope_flat_moments.yaml");
+  task.settings.controller.rim_fraction = 0;
+  requireMissed(task, sim::HybridRunOptions{});
 }
 
 TEST_CASE("a light payload on a 1 cm base stays flat through the corner: force integral in W") {
@@ -387,6 +382,23 @@ TEST_CASE("through a touch's impact the force loop holds: the payload stays on t
   CHECK(v.met);
   CHECK(run.impact_hold_steps > 0);
   CHECK(run.impact_hold_steps <= 100);
+}
+
+TEST_CASE("a heavy payload tipped onto its rim by the touch: the rotation damped at once") {
+  // Sample 139 of the envelope campaign (tests/hybrid/data/envelope_touch_rocking.yaml;
+  // docs/hybrid-control.md, "Default gains"): 4.84 kg on a 2.3 cm base at −1.18 N, a support of
+  // 0.027 N·m. The touch tips the base onto its rim; damped at the loop's rate, 1 / (4 dt) =
+  // 250/s, the rotation stops before the base leaves the plane's full face: f_z max 0.024 N
+  // after the settling, the base on at least 5 of its 8 ring points. At the motion loop's 75/s
+  // (the test below) it rocks from rim to rim for 0.35 s: 0.36 N against the 0.3 N bound.
+  requireMet(dataTask("envelope_touch_rocking.yaml"), sim::HybridRunOptions{});
+}
+
+TEST_CASE("with the rotations damped at the motion loop's 75/s the heavy payload still rocks") {
+  requireMissed(
+      dataTask("envelope_touch_rocking.yaml",
+               {{"controller:\n", "controller:\n  force: {kd: [40, 40, 40, 75, 75, 75]}\n"}}),
+      sim::HybridRunOptions{});
 }
 
 namespace {

@@ -1,12 +1,15 @@
-// The normal force's K_I on a rigid plane (task::rigidContactForceIntegral; docs/hybrid-control.md,
-// "Default gains"): checked against the loop's frequency response computed here on its own, and
-// where readHybridTask applies it.
+// The force gains derived from the loop (docs/hybrid-control.md, "Default gains"): the normal
+// force's K_I on a rigid plane (task::rigidContactForceIntegral), checked against the loop's
+// frequency response computed here on its own; the rotations' damping
+// (task::forceRotationDamping), checked against the discrete loop run here step by step; and
+// where readHybridTask applies them.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <complex>
 #include <fstream>
 #include <iterator>
 #include <numbers>
+#include <vector>
 
 #include "taskframe/task/hybrid_task_reader.hpp"
 #include "taskframe/yaml/reader.hpp"
@@ -39,8 +42,26 @@ double phaseMargin(double kp, double ki, double filter_hz, double dt) {
   return 180 + arg * 180 / kPi;
 }
 
-task::HybridTask slideWith(const std::string& from, const std::string& to) {
-  const std::string file = std::string(TASKFRAME_SOURCE_DIR) + "/tasks/cylinder_slide.yaml";
+/// The rotation rate of a free rotation damped by a_T = −K_vf ω through one period of delay,
+/// ω(k+1) = ω(k) − g K_vf dt ω(k−1), from ω = 1 at rest before: g the model's inertia over the
+/// plant's (the law's torque is the model's inertia times the commanded acceleration). Returns the
+/// rates of `steps` steps.
+std::vector<double> dampedRotation(double kvf, double dt, double g, int steps) {
+  std::vector<double> w = {1.0, 1.0};
+  for (int k = 1; k < steps; ++k) w.push_back(w[k] - g * kvf * dt * w[k - 1]);
+  return w;
+}
+
+bool changesSign(const std::vector<double>& w) {
+  for (double v : w)
+    if (v < 0) return true;
+  return false;
+}
+
+/// The shipped task `name` (tasks/) with `from` replaced by `to`.
+task::HybridTask shippedWith(const std::string& name, const std::string& from,
+                             const std::string& to) {
+  const std::string file = std::string(TASKFRAME_SOURCE_DIR) + "/tasks/" + name;
   std::ifstream in(file);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (!from.empty()) {
@@ -49,6 +70,10 @@ task::HybridTask slideWith(const std::string& from, const std::string& to) {
     text.replace(at, from.size(), to);
   }
   return task::readHybridTask(yaml::Reader::fromString(text, file));
+}
+
+task::HybridTask slideWith(const std::string& from, const std::string& to) {
+  return shippedWith("cylinder_slide.yaml", from, to);
 }
 
 }  // namespace
@@ -84,4 +109,39 @@ TEST_CASE("the rigid normal's K_I is the default where the file gives none") {
             .settings.controller.force_ki[2] == 20);
   CHECK(slideWith("sim: {", "controller: {interface: velocity}\nsim: {")
             .settings.controller.force_ki[2] == 20);
+}
+
+TEST_CASE("the rotations' damping is the fastest decay that does not oscillate") {
+  for (const double dt : {1e-3, 2e-3, 4e-4}) {
+    const double kvf = task::forceRotationDamping(dt);
+    INFO("dt " << dt << " s: K_vf " << kvf << " 1/s");
+    // At K_vf the rate decays without changing sign; 10 % more and it overshoots through zero.
+    const std::vector<double> w = dampedRotation(kvf, dt, 1.0, 400);
+    CHECK_FALSE(changesSign(w));
+    CHECK(std::abs(w.back()) < 1e-6);
+    CHECK(changesSign(dampedRotation(1.1 * kvf, dt, 1.0, 400)));
+    // A model with twice the plant's inertia rings but still decays.
+    const std::vector<double> heavy = dampedRotation(kvf, dt, 2.0, 400);
+    CHECK(changesSign(heavy));
+    CHECK(std::abs(heavy.back()) < 1e-6);
+  }
+  CHECK(task::forceRotationDamping(1e-3) == 250);
+}
+
+TEST_CASE("the rotations' damping is the default where the file gives none") {
+  const task::HybridTask slide = slideWith("", "");
+  const task::Vector6d& kd = slide.settings.controller.force_kd;
+  CHECK(kd.tail<3>().isConstant(task::forceRotationDamping(1e-3)));
+  CHECK(kd.head<3>().isConstant(40));  // the translations keep theirs
+  // It follows the loop's period (the torque interface's: the physics step).
+  CHECK(slideWith("sim: {dt: 0.001", "sim: {dt: 0.002").settings.controller.force_kd[3] ==
+        task::forceRotationDamping(2e-3));
+  // Written, it wins; with another law, or on the velocity interface, the default stays.
+  CHECK(slideWith("sim: {", "controller: {force: {kd: 30}}\nsim: {")
+            .settings.controller.force_kd[4] == 30);
+  for (const char* other :
+       {"controller: {law: impedance}\nsim: {", "controller: {interface: velocity}\nsim: {"})
+    CHECK(slideWith("sim: {", other).settings.controller.force_kd[3] == 75);
+  // A contact that is not a plane keeps the motion axes' K_d: the peg's rotations comply.
+  CHECK(shippedWith("peg_in_hole.yaml", "", "").settings.controller.force_kd[3] == 75);
 }

@@ -197,9 +197,10 @@ struct ControllerSettings {
   /// 1/s, on force axes: a_T = −K_vf V_T there (Khatib 1987, §5: the force-controlled
   /// directions get velocity damping), zero on a rigid contact, it damps a payload that rocks on
   /// its rim or a compliant contact. Defaults (docs/hybrid-control.md, "Default gains"): on the
-  /// rotations the motion axes' K_d = 3 ω_m (the rocking of a base on its rim dies out at the
-  /// motion loop's rate); on the translations 40/s (more slows the arm through a lost grip, which
-  /// is how a slip is detected).
+  /// rotations the motion axes' K_d = 3 ω_m, but on a plane contact with the decoupled torque
+  /// law forceRotationDamping of the loop's period where the file gives none (readHybridTask);
+  /// on the translations 40/s (more slows the arm through a lost grip, which is how a slip is
+  /// detected).
   static constexpr double kForceTranslationDamping = 40.0;  ///< 1/s
   Vector6d force_kd =
       (Vector6d() << kForceTranslationDamping, kForceTranslationDamping, kForceTranslationDamping,
@@ -296,6 +297,16 @@ struct HybridSettings {
 /// atan(ω_c / (2π f_c)) + 2 dt ω_c = π/6, which leaves a phase margin of 60° + asin(K_P) (90° at
 /// K_P = 0.5). docs/hybrid-control.md, "Default gains". Requires 0 ≤ kp < 1.
 double rigidContactForceIntegral(double kp, double filter_hz, double dt);
+
+/// The damping K_vf (1/s) of a rotation under force control with the decoupled torque law, a
+/// base rocking on its rim: there the law makes the rotation a free double integrator,
+/// ω̇ = −K_vf ω, a loop that reads q̇ and acts through a command held for the period `dt`. With
+/// one more period of delay (a servo's or a velocity filter's), ω(k+1) = ω(k) − K_vf dt ω(k−1),
+/// z² − z + K_vf dt = 0 has real roots up to K_vf dt = 1/4: the fastest decay that does not
+/// oscillate, K_vf = 1 / (4 dt). A model with twice the plant's inertia about the axis (the
+/// plant's rotation then twice as fast as commanded) rings but decays (|z| = 0.71).
+/// docs/hybrid-control.md, "Default gains". Requires dt > 0.
+double forceRotationDamping(double dt);
 
 /// The top-level keys of a hybrid task that readHybridSettings reads.
 inline constexpr const char* kHybridSettingsSections[] = {"scene", "controller", "sensor", "sim"};

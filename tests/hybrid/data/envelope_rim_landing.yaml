@@ -1,11 +1,12 @@
 # Sample 157 of tasks/campaigns/cylinder_envelope_arc.yaml: 0.28 kg on a 2.3 cm base pressed at
 # -3.91 N (the support holds 0.089 N·m), the controller's payload model 46 % light; the touch
-# lands the base on its rim. tests/hybrid/envelope_test.cpp.
+# lands the base on its rim. On the campaign's plant (contact_erp 0.8). tests/hybrid/envelope_test.cpp.
 kind: hybrid
 name: cylinder-envelope-arc
 robot: ../../../tasks/robots/ur5e.yaml
 scene:
   plane: {height: 0.0, friction: 0.0}
+  contact_erp: 0.8
   solver_iterations: 30
   payload: {shape: cylinder, radius: 0.022733650187356173, height: 0.10104394121820039, mass: 0.2774978743308856, grasp: top-face}
   joint_friction: 0.6088887736110573
