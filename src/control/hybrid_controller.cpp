@@ -61,7 +61,7 @@ HybridController::HybridController(const model::RobotModel& robot,
       estimator_(payload, model_.gravity, dt, gains.force_filter_hz, gains.disturbance_filter_hz),
       redundant_solver_(std::clamp(model_.dof(), 1, kMaxJoints)),
       mass_fit_(payload.inertial.mass),
-      impact_hold_steps_(static_cast<long>(
+      impact_memory_steps_(static_cast<long>(
           std::ceil(kImpactMemory * lowPassTimeConstant(gains.force_filter_hz) / dt))) {
   if (dof_ < 6 || dof_ > kMaxJoints) {
     throw std::invalid_argument("the hybrid controller needs an arm of 6 or " +
@@ -365,7 +365,7 @@ void HybridController::holdThroughImpact(const AxisCommand& command) {
   const bool impact = !tracking(normal.dot(a_com), normal.dot(accel_command_world_));
   const bool in_aftermath = impact_hold_left_ > 0 && !tracking(a_com, accel_command_world_);
   if (impact || in_aftermath) {
-    impact_hold_left_ = impact_hold_steps_;
+    impact_hold_left_ = impact_memory_steps_;
   } else if (impact_hold_left_ > 0) {
     --impact_hold_left_;
   }

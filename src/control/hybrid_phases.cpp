@@ -24,9 +24,7 @@ HybridPhases::HybridPhases(const task::HybridTask& task, double dt, ContactLossR
     untransmitted_force_[i] =
         task::isPlaneContact(task.contact.type) && natural[i] == task::Quantity::kWrench;
   plane_contact_ = task::isPlaneContact(task.contact.type);
-  const task::ControllerSettings& c = task.settings.controller;
-  clamp_touch_ = c.law == task::ControllerSettings::Law::kDecoupled &&
-                 c.interface == task::ControllerSettings::Interface::kTorque;
+  clamp_touch_ = task.settings.controller.decoupledTorque();
   plane_friction_ = plane_contact_ ? task.contact.friction : 0.0;
   if (task.contact.type == task::ContactType::kFaceOnPlane)
     support_radius_ = task.settings.scene.payload.radius;

@@ -878,9 +878,7 @@ bool writesForceGain(const Reader& r, const YAML::Node& root, const char* key) {
 /// and K_I on the normal force of a rigid plane.
 void deriveForceGains(const Reader& r, const YAML::Node& root, HybridTask& task) {
   ControllerSettings& c = task.settings.controller;
-  if (c.law != ControllerSettings::Law::kDecoupled ||
-      c.interface != ControllerSettings::Interface::kTorque || !isPlaneContact(task.contact.type))
-    return;
+  if (!c.decoupledTorque() || !isPlaneContact(task.contact.type)) return;
   const double period = task.settings.sim.dt;  // the torque interface runs every physics step
   if (!writesForceGain(r, root, "kd"))
     c.force_kd.tail<3>().setConstant(forceRotationDamping(period));

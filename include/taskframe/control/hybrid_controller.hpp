@@ -197,7 +197,7 @@ class HybridController {
   JointVector tau_last_finite_;  // the last finite command (N·m)
   double s_hint_ = 0;
   long dls_steps_ = 0;
-  long impact_hold_steps_;     // the hold after an impact: kImpactMemory filter time constants
+  long impact_memory_steps_;   // the hold after an impact: kImpactMemory filter time constants
   long impact_hold_left_ = 0;  // steps of it still to go
   long impact_hold_total_ = 0;
   ControllerState state_;

@@ -142,6 +142,9 @@ struct ControllerSettings {
   /// velocities (a position/velocity-controlled arm such as the UR5e, at `rate`).
   enum class Interface { kTorque, kVelocity };
   Interface interface = Interface::kTorque;
+  /// The decoupled law on the torque interface: the law the derived force gains and a touch's
+  /// clamped blend are for (readHybridTask, HybridPhases).
+  bool decoupledTorque() const { return law == Law::kDecoupled && interface == Interface::kTorque; }
   /// Hz, the controller's rate: it runs every (1 / (rate·dt))-th physics step and its command is
   /// held in between. Unset: every step (1/dt).
   std::optional<double> rate;
