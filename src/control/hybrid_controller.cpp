@@ -59,6 +59,9 @@ HybridController::HybridController(const model::RobotModel& robot,
       last_(model_.dof() - 1),
       dof_(model_.dof()),
       estimator_(payload, model_.gravity, dt, gains.force_filter_hz, gains.disturbance_filter_hz),
+      // The observer's cut-off must be > 0 even when it is off (joint_observer_hz = 0).
+      observer_(robot, T_world_base, gains.joint_observer_hz > 0 ? gains.joint_observer_hz : 1.0,
+                dt),
       redundant_solver_(std::clamp(model_.dof(), 1, kMaxJoints)),
       mass_fit_(payload.inertial.mass),
       impact_memory_steps_(static_cast<long>(
@@ -87,6 +90,7 @@ HybridController::HybridController(const model::RobotModel& robot,
   qdd_prev_.setZero(dof_);
   tau_.setZero(dof_);
   tau_last_finite_.setZero(dof_);
+  tau_applied_.setZero(dof_);
   tau_max_.setZero(dof_);
   q_rest_.setZero(dof_);
   qdd_posture_.setZero(dof_);
@@ -172,6 +176,15 @@ void HybridController::reset(const Eigen::VectorXd& q, const Eigen::VectorXd& qd
   lambda0_ = (A.transpose() * taskInertiaWorld() * A).diagonal();
   tau_last_finite_ = n_;  // gravity and bias: hold still
   if (!n_.allFinite()) tau_last_finite_.setZero();
+  // The joints on which the observer's estimate is cancelled, fixed for the run at the start
+  // pose's model inertia (observerCancelsJoint; docs/hybrid-control.md, "The joint disturbance
+  // observer").
+  for (int j = 0; j < dof_; ++j)
+    observer_cancels_[j] = gains_.joint_observer_hz > 0 &&
+                           gains_.law == task::ControllerSettings::Law::kDecoupled &&
+                           observerCancelsJoint(M_(j, j), gains_.joint_observer_hz);
+  observer_.reset(qd);
+  tau_applied_ = tau_last_finite_;
 }
 
 void HybridController::restartTargets() {
@@ -285,6 +298,9 @@ void HybridController::decoupledTorque(const Eigen::VectorXd& q, const Eigen::Ve
   }
   tau_.noalias() = M_ * qdd_;
   tau_ += n_;
+  // The observer's τ̂_d, what the model of the arm misses (its friction, its links' errors).
+  for (int j = 0; j < dof_; ++j)
+    if (observer_cancels_[j]) tau_[j] -= observer_.estimate()[j];
   // The identified mass δm with the COM, along the contact: δm [P a; r_oc × P a] (W).
   Vector6d wrench_world = A * wrench_task + wrench_held_world_;
   const Eigen::Vector3d f_mass = mass_fit_.correction() * accel_com_untransmitted_world_;
@@ -340,6 +356,39 @@ void HybridController::estimateWrench(const Vector6d& sensor, const AxisCommand&
       -(P_untransmitted_world_ * estimator_.wrenchWorldRaw().head<3>());
   mass_fit_.add(residual, a_com);
   estimator_.setMassCorrection(mass_fit_.correction());
+}
+
+void HybridController::observeJointDisturbance(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                               const Vector6d& sensor) {
+  // Not while taring: the sensor's bias is not known yet, and the observer would take it for a
+  // wrench on the flange. A non-finite reading is skipped (the fault monitor reports it).
+  if (gains_.joint_observer_hz <= 0 || gains_.law != task::ControllerSettings::Law::kDecoupled)
+    return;
+  if (estimator_.taring()) {
+    observer_.reset(qd);
+  } else if (!sensor.allFinite()) {
+    observer_.hold(qd);
+  } else {
+    observer_.update(q, qd, sensor - estimator_.sensorBias(), tau_applied_);
+    if (observer_.primedNow()) handOverToObserver();
+  }
+}
+
+void HybridController::handOverToObserver() {
+  // Until the observer's first sample the motion integral held what the model misses (at rest
+  // after the tare: the links' gravity errors, the payload's weight error). The observer now
+  // cancels its share on the joints it acts on, −S_c τ̂_d, whose task acceleration is
+  // a = J_o M⁻¹ (−S_c τ̂_d) (W); the integral gives up the same acceleration, K_i ∫e −= Aᵀ a, so
+  // the sum of the two stays what it was (a bumpless transfer, as at a phase switch).
+  JointVector tau_observer = JointVector::Zero(dof_);
+  for (int j = 0; j < dof_; ++j)
+    if (observer_cancels_[j]) tau_observer[j] = -observer_.estimate()[j];
+  const Matrix6d A = spatial::rotate6(state_.T_world_task.linear());
+  const Vector6d a_task = A.transpose() * (J_ * M_.llt().solve(tau_observer));
+  Vector6d integral_task = A.transpose() * integral_motion_world_;
+  for (int i = 0; i < 6; ++i)
+    if (gains_.motion_ki[i] > 0) integral_task[i] -= a_task[i] / gains_.motion_ki[i];
+  integral_motion_world_ = A * integral_task;
 }
 
 void HybridController::holdThroughImpact(const AxisCommand& command) {
@@ -409,6 +458,7 @@ const JointVector& HybridController::step(const Eigen::VectorXd& q, const Eigen:
   state_.wrench_task_raw.noalias() = A.transpose() * estimator_.wrenchWorldRaw();
   state_.wrench_task.noalias() = A.transpose() * estimator_.wrenchWorld();
   holdThroughImpact(command);
+  observeJointDisturbance(q, qd, sensor);
 
   // Motion errors e_T (docs/control-reference.md step 1).
   updateMotionErrors(command);
@@ -473,6 +523,10 @@ const JointVector& HybridController::step(const Eigen::VectorXd& q, const Eigen:
   } else {
     tau_ = tau_last_finite_;
   }
+  // The runner clips at tau_max: the observer must see what the motors applied, or it would take
+  // the clipped part for a disturbance and wind up against the limit.
+  for (int j = 0; j < dof_; ++j)
+    tau_applied_[j] = tau_max_[j] > 0 ? std::clamp(tau_[j], -tau_max_[j], tau_max_[j]) : tau_[j];
   return tau_;
 }
 

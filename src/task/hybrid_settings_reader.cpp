@@ -192,10 +192,11 @@ void readModel(const yaml::Reader& r, const YAML::Node& node, ControllerSettings
 
 ControllerSettings readController(const yaml::Reader& r, const YAML::Node& node) {
   ControllerSettings c;
-  r.expectKeys(node, "controller",
-               {"law", "motion", "force", "force_filter_hz", "dls_damping",
-                "disturbance_compensation", "disturbance_filter_hz", "friction_feedforward",
-                "model", "interface", "rate", "servo_delay", "admittance", "posture"});
+  r.expectKeys(
+      node, "controller",
+      {"law", "motion", "force", "force_filter_hz", "dls_damping", "disturbance_compensation",
+       "disturbance_filter_hz", "friction_feedforward", "joint_observer_hz", "model", "interface",
+       "rate", "servo_delay", "admittance", "posture"});
   if (auto v = r.optional(node, "law")) {
     if (v->IsScalar() && v->Scalar() == "raibert-craig") {
       r.fail(*v,
@@ -239,6 +240,8 @@ ControllerSettings readController(const yaml::Reader& r, const YAML::Node& node)
     c.disturbance_filter_hz = r.positive(*v, "disturbance_filter_hz");
   if (auto v = r.optional(node, "friction_feedforward"))
     c.friction_feedforward = r.boolean(*v, "friction_feedforward");
+  if (auto v = r.optional(node, "joint_observer_hz"))
+    c.joint_observer_hz = r.nonNegative(*v, "joint_observer_hz");
   if (auto v = r.optional(node, "model")) readModel(r, *v, c);
   if (auto p = r.optional(node, "posture")) {
     // The null-space posture task of a 7-joint arm (a 6-joint arm refuses it: readHybridTask).

@@ -118,7 +118,8 @@ void checkVelocityInterface(const yaml::Reader& r, const YAML::Node& root,
   if (c.law != ControllerSettings::Law::kDecoupled) {
     // What only the decoupled torque law does (docs/hybrid-control.md).
     refuseKeys(r, *controller,
-               {"disturbance_compensation", "disturbance_filter_hz", "friction_feedforward"},
+               {"disturbance_compensation", "disturbance_filter_hz", "friction_feedforward",
+                "joint_observer_hz"},
                std::string("belongs to law decoupled (this task's law is ") + lawName(c.law) + ")");
   }
   if (auto v = r.optional(*controller, "rate")) {

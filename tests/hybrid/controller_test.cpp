@@ -21,6 +21,13 @@ control::GrippedPayload payloadOf(const task::HybridTask& task) {
   return control::grippedPayload(task.settings.scene.payload);
 }
 
+/// The gains with the joint disturbance observer off: τ of the law's terms alone, a function of
+/// the step's inputs (the observer is tested in tests/control/joint_disturbance_observer_test.cpp).
+task::ControllerSettings lawOnly(task::ControllerSettings gains) {
+  gains.joint_observer_hz = 0;
+  return gains;
+}
+
 Eigen::VectorXd someQ() {
   Eigen::VectorXd q(6);
   q << 2.53, -1.22, 2.23, -2.58, -1.57, 2.53;  // near the task's start pose
@@ -115,7 +122,7 @@ TEST_CASE("near the wrist singularity the joint acceleration is the damped least
   // (Chiaverini 1997), computed here from the SVD — a second algorithm to the controller's
   // Cholesky solve of (J Jᵀ + λ² I) y = b.
   const task::HybridTask task = hybrid_test::taskWithPath("");
-  const task::ControllerSettings gains = task.settings.controller;
+  const task::ControllerSettings gains = lawOnly(task.settings.controller);
   control::HybridController c(task.robot, Eigen::Isometry3d::Identity(), payloadOf(task), gains,
                               task.task_frame, nullptr, 0.001);
   Eigen::VectorXd q = someQ();
@@ -280,7 +287,7 @@ TEST_CASE("the motion integral becomes one wrench fixed in W when the contact be
   // Δτ(q₂) = J_o(q₂)ᵀ J_o(q₁)⁻ᵀ Δτ(q₁). Had the motion axes' part stayed an acceleration, it would
   // act through Λ(q₂) at q₂, and the two would part.
   const task::HybridTask task = hybrid_test::taskWithPath("");
-  const task::ControllerSettings& gains = task.settings.controller;
+  const task::ControllerSettings gains = lawOnly(task.settings.controller);
   control::HybridController held(task.robot, Eigen::Isometry3d::Identity(), payloadOf(task), gains,
                                  task.task_frame, nullptr, 0.001);
   control::HybridController fresh(task.robot, Eigen::Isometry3d::Identity(), payloadOf(task), gains,
@@ -341,7 +348,7 @@ TEST_CASE("the force integral is kept in W while the task frame turns through th
   REQUIRE_FALSE(trace.unreachable);
   REQUIRE(trace.samples.size() > 10);
 
-  const task::ControllerSettings& gains = task.settings.controller;
+  const task::ControllerSettings gains = lawOnly(task.settings.controller);
   control::HybridController held(task.robot, Eigen::Isometry3d::Identity(), payload, gains,
                                  task.task_frame, &*task.path, 0.001);
   control::HybridController fresh(task.robot, Eigen::Isometry3d::Identity(), payload, gains,

@@ -186,9 +186,14 @@ TEST_CASE("the controller identifies the plant's payload mass along the slide") 
 }
 
 TEST_CASE("without the motion integral the payload drops at the tare switch") {
-  // The control experiment of the test above: motion.ki = 0.
-  const task::HybridTask task = variant(
-      {{"sim: {", "controller: {motion: {ki: 0}, model: {payload: {mass: 0.4}}}\nsim: {"}}, true);
+  // The control experiment of the test above: motion.ki = 0, and the joint disturbance observer
+  // off: from the tare's end on, the observer cancels the weight error too (it reads it through
+  // the tared sensor), and with it the payload does not drop either.
+  const task::HybridTask task =
+      variant({{"sim: {",
+                "controller: {motion: {ki: 0}, model: {payload: {mass: 0.4}}, "
+                "joint_observer_hz: 0}\nsim: {"}},
+              true);
   // 1 cm above the plane as the file starts: the sag under the missing weight (about 3 mm before
   // the integral takes it up) must not touch the plane during the tare.
   sim::HybridRunOptions options = shortOptions(-1);
@@ -292,11 +297,17 @@ TEST_CASE(
   REQUIRE(variant(kHeavyNarrowBase).settings.controller.force_kd[3] ==
           task::forceRotationDamping(1e-3));
   requireEnvelope(kHeavyNarrowBase);
+  // The damping alone, as its control below has it: the joint disturbance observer off.
+  Edits without_observer = kHeavyNarrowBase;
+  without_observer.push_back({"sim: {", "controller: {joint_observer_hz: 0}\nsim: {"});
+  requireEnvelope(without_observer);
 }
 
 TEST_CASE("with the force axes' former damping (40/s) the heavy payload still rocks at 0.3 s") {
-  // The control experiment of the test above: the same task with controller.force.kd = 40.
-  requireMissedWith(kHeavyNarrowBase, "{force: {kd: 40}}");
+  // The control experiment of the test above: the same task with controller.force.kd = 40, and
+  // the joint disturbance observer off, as in the round that found it: with the observer the
+  // sample meets its targets at 40/s too.
+  requireMissedWith(kHeavyNarrowBase, "{force: {kd: 40}, joint_observer_hz: 0}");
 }
 
 namespace {
@@ -330,7 +341,8 @@ TEST_CASE("without the moments' proportional term the base still rocks on its ri
 TEST_CASE("a tall heavy payload on a narrow base: no moment term while the base is flat") {
   // Sample 193 of the spline campaign (tests/hybrid/data/envelope_flat_moments.yaml;
   // docs/hybrid-control.md, "Default gains"): 3.0 kg, 23.6 cm tall, on a 2.3 cm base at −1.94 N
-  // (the support holds 0.045 N·m), 0.19 m/s. The moments' proportional term acts only while the
+  // (the support holds 0.045 N·m), 0.19 m/s, the joint disturbance observer off (with it the
+  // pair below meets its targets either way). The moments' proportional term acts only while the
   // base is on its rim: f_z max 0.22 N after the settling. With it on every step (the test
   // below) it turns the estimate's fast content into commanded moment while the base is flat,
   // and the base goes from rim to rim 0.38 s into the slide: 0.34 N against the 0.3 N bound.
@@ -399,6 +411,23 @@ TEST_CASE("with the rotations damped at the motion loop's 75/s the heavy payload
       dataTask("envelope_touch_rocking.yaml",
                {{"controller:\n", "controller:\n  force: {kd: [40, 40, 40, 75, 75, 75]}\n"}}),
       sim::HybridRunOptions{});
+}
+
+TEST_CASE(
+    "unmodelled joint friction around a circle: the observer cancels it, the base stays flat") {
+  // Sample 15 of the circle campaign (tests/hybrid/data/envelope_circle_joint_friction.yaml;
+  // docs/hybrid-control.md, "The joint disturbance observer"): 0.08 kg on a 7.3 cm base at
+  // −1.06 N, 0.23 m/s around an 8.3 cm circle over 0.94 N·m·s/rad of the plant's joint friction.
+  // With the observer f_z rms 0.041 N after the settling (bound 0.05 N); without it (the test
+  // below) the moment the wrist joints' friction puts on the base grows as their speeds turn
+  // with the circle, the moment loop trails it, and the payload lifts (contact lost).
+  requireMet(dataTask("envelope_circle_joint_friction.yaml"), sim::HybridRunOptions{});
+}
+
+TEST_CASE("without the joint disturbance observer the light payload lifts off the circle") {
+  requireMissed(dataTask("envelope_circle_joint_friction.yaml",
+                         {{"controller:\n", "controller:\n  joint_observer_hz: 0\n"}}),
+                sim::HybridRunOptions{});
 }
 
 namespace {

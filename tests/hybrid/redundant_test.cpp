@@ -46,6 +46,7 @@ control::HybridController feedForwardController(const task::HybridTask& task) {
   gains.motion_kp.setZero();
   gains.motion_kd.setZero();
   gains.motion_ki.setZero();
+  gains.joint_observer_hz = 0;  // τ a function of (q, q̇) alone: no observer state
   return control::HybridController(task.robot, Eigen::Isometry3d::Identity(),
                                    control::grippedPayload(task.settings.scene.payload), gains,
                                    task.task_frame, nullptr, task.settings.sim.dt);

@@ -17,9 +17,10 @@ namespace {
 /// tasks/`name` with `iterations` Bullet solver iterations and a `coupling:` section stepping
 /// `steps` in `phase`, `after` s into it, observed for `observe` s, and the `extra` edits; its
 /// matrix as `taskframe run` measures it.
-sim::CouplingMatrix couplingOf(const std::string& name, int iterations, const std::string& phase,
-                               const std::string& steps, double after = 0.6, double observe = 0.4,
-                               scene_test::Edits extra = {}) {
+sim::CouplingMatrix couplingOf(
+    const std::string& name, int iterations, const std::string& phase, const std::string& steps,
+    double after = 0.6, double observe = 0.4, scene_test::Edits extra = {},
+    const sim::HybridRunOptions& options = hybrid_test::shortOptions(-1)) {
   std::ostringstream scene, coupling;
   scene << "scene:\n  solver_iterations: " << iterations << "\n";
   coupling << "coupling: {phase: " << phase << ", after: " << after << ", observe: " << observe
@@ -29,7 +30,7 @@ sim::CouplingMatrix couplingOf(const std::string& name, int iterations, const st
   REQUIRE(task.coupling);
   REQUIRE(task.settings.scene.solver_iterations == iterations);
   REQUIRE(task.coupling->phase == phase);
-  return hybrid_test::couplingOf(task, *task.coupling, hybrid_test::shortOptions(-1), 4.0);
+  return hybrid_test::couplingOf(task, *task.coupling, options, 4.0);
 }
 
 void show(const sim::CouplingMatrix& m) {
@@ -85,9 +86,13 @@ TEST_CASE(
   // from the commanded normal force and centre of pressure (docs/hybrid-control.md, "Friction
   // feed-forward") it is cancelled in the same step. Measured: the largest entry 6.6 % at 100
   // iterations, 5.2 % at 300, 2.1 % at 1000 (w_z after the v_x step); without the feed-forward
-  // m_y after the f_z step is 372 % at 100 and 378 % at 1000 (the law's, not the plant's).
+  // m_y after the f_z step is 372 % at 100 and 378 % at 1000 (the law's, not the plant's). Since
+  // the joint disturbance observer: 4.2 % at 1000 and 3000 iterations, w_z after the v_x step, from
+  // the file's own start 1 cm above the plane as `taskframe run` has it (5.3 % from the tests'
+  // 2 mm start; 2.1 % without the observer): the observer's, not the plant's
+  // (docs/hybrid-control.md, "The joint disturbance observer").
   const std::string steps = "v_x: 0.01, v_y: 0.002, f_z: -2.0, m_x: 0.02, m_y: 0.02, w_z: 0.02";
-  show(couplingOf("wipe_circle.yaml", 1000, "wipe", steps));
+  show(couplingOf("wipe_circle.yaml", 1000, "wipe", steps, 0.6, 0.4, {}, sim::HybridRunOptions{}));
   const sim::CouplingMatrix without =
       couplingOf("wipe_circle.yaml", 100, "wipe", steps, 0.6, 0.4,
                  {{"sim:", "controller: {friction_feedforward: false}\nsim:"}});

@@ -396,6 +396,10 @@ TEST_CASE("Malformed hybrid tasks give the exact message at LINE:COL") {
        {{11, "controller: {disturbance_compensation: true, disturbance_filter_hz: -1}"}},
        "11:0: error: disturbance_filter_hz must be positive",
        "-1"},
+      {"controller: a negative joint observer cutoff",
+       {{11, "controller: {joint_observer_hz: -2.5}"}},
+       "11:0: error: joint_observer_hz must not be negative",
+       "-2.5"},
       {"controller: the law's old name, refused with its new one",
        {{11, "controller: {law: raibert-craig}"}},
        "11:0: error: controller law 'raibert-craig' is now 'jacobian-transpose': the law is a "

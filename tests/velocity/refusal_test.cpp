@@ -122,6 +122,10 @@ TEST_CASE("the decoupled law's keys under another law are refused") {
   refused(variant("ff-admittance", kController,
                   "controller: {interface: velocity, friction_feedforward: false}"),
           controllerLine(), "friction_feedforward belongs to law decoupled");
+  refused(variant("observer-impedance", kController,
+                  "controller: {law: impedance, joint_observer_hz: 2.5}"),
+          controllerLine(),
+          "joint_observer_hz belongs to law decoupled \\(this task's law is impedance\\)");
   refused(variant("filter-impedance", kController,
                   "controller: {law: impedance, disturbance_filter_hz: 10}"),
           controllerLine(),

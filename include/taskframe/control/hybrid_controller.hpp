@@ -24,6 +24,7 @@
 #include "taskframe/control/gripped_payload.hpp"
 #include "taskframe/control/hybrid_laws.hpp"
 #include "taskframe/control/jacobian_solve.hpp"
+#include "taskframe/control/joint_disturbance_observer.hpp"
 #include "taskframe/control/payload_mass_fit.hpp"
 #include "taskframe/control/wrench_estimator.hpp"
 #include "taskframe/model/payload.hpp"
@@ -149,6 +150,12 @@ class HybridController {
   /// The wrench estimate of this step, and with it the fit of the payload's mass: the force
   /// directions the contact cannot transmit (AxisCommand::untransmitted_force) in W.
   void estimateWrench(const Vector6d& sensor, const AxisCommand& command);
+  /// The joint disturbance observer's sample (decoupled law, joint_observer_hz > 0): reset while
+  /// taring.
+  void observeJointDisturbance(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                               const Vector6d& sensor);
+  /// At the observer's first sample: the motion integral gives up what the observer now cancels.
+  void handOverToObserver();
   /// Sets state().force_loop_held: through an impact along a plane's normal, its aftermath and
   /// the wrench filter's memory of it.
   void holdThroughImpact(const AxisCommand& command);
@@ -178,6 +185,9 @@ class HybridController {
   Vector6d jdot_qdot_;
   PayloadMotion motion_;
   WrenchEstimator estimator_;
+  JointDisturbanceObserver observer_;  // τ̂_d of the arm (decoupled law)
+  JointVector tau_applied_;            // the last command as the motors apply it (clamped), N·m
+  std::array<bool, kMaxJoints> observer_cancels_{};  // the joints whose τ̂_d is cancelled
   JointVector n_, qdd_, qdd_prev_, qd_prev_, tau_;
   JacobianSolver solver_;  // J_o⁻¹ with damped least squares near singularities (6 joints)
   RedundantJacobianSolver redundant_solver_;  // J̄ and the null-space solve (7 joints)

@@ -236,6 +236,11 @@ struct ControllerSettings {
   bool disturbance_compensation = false;
   /// Cutoff (Hz) of the first-order low-pass on the force that disturbance_compensation cancels.
   double disturbance_filter_hz = 20.0;
+  /// `controller.joint_observer_hz`: cut-off (Hz) of the joint disturbance observer, whose
+  /// estimate of what the arm's model misses (unmodelled joint friction, link mass errors) the
+  /// decoupled law cancels on the joints heavy enough for it (control::observerCancelsJoint;
+  /// docs/hybrid-control.md, "The joint disturbance observer"). 0 turns it off.
+  double joint_observer_hz = 2.5;
   /// On a plane contact with friction (`contact.friction` μ > 0): the decoupled law feeds the
   /// Coulomb friction of the sliding base forward, from the commanded normal force and centre of
   /// pressure (docs/hybrid-control.md, "Friction feed-forward"); with disturbance_compensation

@@ -1,7 +1,9 @@
 # Sample 193 of tasks/campaigns/cylinder_envelope_spline.yaml: 3.0 kg, 23.6 cm tall, on a 2.3 cm
 # base pressed at -1.94 N (the support holds 0.045 N·m), at 0.19 m/s over 0.80 N·m·s/rad of joint
 # friction. With the moments' proportional term on every step the base goes from rim to rim 0.38 s
-# into the slide. tests/hybrid/envelope_test.cpp.
+# into the slide. Measured without the joint disturbance observer (joint_observer_hz: 0): with it the
+# sample meets its targets with the term on every step too, the observer cancelling the 0.80
+# N·m·s/rad that drove the rocking. tests/hybrid/envelope_test.cpp.
 kind: hybrid
 name: cylinder-envelope-spline
 robot: ../../../tasks/robots/ur5e.yaml
@@ -36,6 +38,7 @@ phases:
     artificial: {v_x: 0, v_y: 0, v_z: 0.02, w_x: 0, w_y: 0, w_z: 0}
     until: {time: 1.0}
 controller:
+  joint_observer_hz: 0
   model:
     payload: {mass_scale: 0.6804752117611685, inertia_scale: 0.7953334684629358, com_offset: [0.0050850397210539435, 0.0009866133917534672, -0.004478642350815974]}
     link_mass_scale: 1.083157835249325
