@@ -137,6 +137,11 @@ HybridLogColumns addColumns(HybridLog& log, const task::HybridTask& task, bool v
   const int n = task.robot.dof();
   for (int j = 0; j < n; ++j) c.q.push_back(log.add("q" + std::to_string(j + 1)));
   for (int j = 0; j < n; ++j) c.tau.push_back(log.add("tau" + std::to_string(j + 1)));
+  const task::ControllerSettings& controller = task.settings.controller;
+  if (!velocity_interface && controller.law == task::ControllerSettings::Law::kDecoupled &&
+      controller.joint_observer_hz > 0) {
+    for (int j = 0; j < n; ++j) c.tau_d.push_back(log.add("tau_d" + std::to_string(j + 1)));
+  }
   for (int i = 0; i < 6; ++i) c.sensor[i] = log.add("sensor_" + name(task::Quantity::kWrench, i));
   for (int j = 0; velocity_interface && j < n; ++j) {
     const std::string qd = "qd_cmd" + std::to_string(j + 1);
@@ -609,6 +614,8 @@ HybridRunResult runHybrid(const task::HybridTask& task, const HybridRunOptions& 
       log.set(cols.q[j], q[j]);
       log.set(cols.tau[j], tau[j]);
     }
+    for (std::size_t j = 0; j < cols.tau_d.size(); ++j)
+      log.set(cols.tau_d[j], controller.jointDisturbance()[j]);
     for (std::size_t j = 0; j < cols.qd_cmd.size(); ++j) {
       log.set(cols.qd_cmd[j], velocity->applied()[j]);
       if (cols.qd_cmd_max[j] >= 0) {

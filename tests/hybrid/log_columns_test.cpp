@@ -48,7 +48,7 @@ std::vector<int> namedIndices(const sim::HybridLogColumns& c) {
   for (const auto* axes :
        {&c.twist, &c.twist_ref, &c.wrench, &c.wrench_ref, &c.wrench_estimate, &c.sensor})
     all.insert(all.end(), axes->begin(), axes->end());
-  for (const auto* joints : {&c.q, &c.tau, &c.qd_cmd, &c.qd_cmd_min, &c.qd_cmd_max})
+  for (const auto* joints : {&c.q, &c.tau, &c.tau_d, &c.qd_cmd, &c.qd_cmd_min, &c.qd_cmd_max})
     all.insert(all.end(), joints->begin(), joints->end());
   std::vector<int> named;
   for (int i : all)
@@ -110,7 +110,17 @@ sim::HybridRunResult checkColumns(const task::HybridTask& task) {
 
 TEST_CASE(
     "the hybrid log's named columns are log.csv's headers, each quantity a file names its own") {
-  SECTION("the README's slide") { checkColumns(taskFromFile(taskFile(), kCornerPath)); }
+  SECTION("the README's slide: the joint disturbance observer's estimate per joint") {
+    const sim::HybridRunResult run = checkColumns(taskFromFile(taskFile(), kCornerPath));
+    REQUIRE(run.columns.tau_d.size() == 6);
+    CHECK(header(run.log, run.columns.tau_d[0]) == "tau_d1");
+    CHECK(header(run.log, run.columns.tau_d[5]) == "tau_d6");
+  }
+  SECTION("the observer off: no columns of it") {
+    task::HybridTask task = taskFromFile(taskFile(), kCornerPath);
+    task.settings.controller.joint_observer_hz = 0;
+    CHECK(checkColumns(task).columns.tau_d.empty());
+  }
   SECTION("the velocity interface: q̇* and the speed limits' band") {
     task::HybridTask task = taskFromFile(taskPath("cylinder_slide_velocity.yaml"));
     task.robot.bodies[0].qd_max = 3.0;  // a band for the first joint only (rad/s)

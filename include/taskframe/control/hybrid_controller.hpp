@@ -94,6 +94,9 @@ class HybridController {
   /// The contact wrench estimator (tare, payload compensation, filters) the step feeds.
   WrenchEstimator& estimator() { return estimator_; }
   const WrenchEstimator& estimator() const { return estimator_; }
+  /// τ̂_d (N·m): the joint disturbance observer's estimate of what the arm's model misses, zero
+  /// while it is off or taring (decoupled law; docs/hybrid-control.md).
+  const JointVector& jointDisturbance() const { return observer_.estimate(); }
   /// The payload's mass identified in contact (decoupled law).
   const PayloadMassFit& massFit() const { return mass_fit_; }
 

@@ -100,6 +100,9 @@ struct HybridLogColumns {
   int depth = -1;           ///< m, the peg's base centre below the hole's mouth (hole only)
   int axis_offset = -1;     ///< m, the peg's axis from the hole's (hole only)
   std::vector<int> q, tau;  ///< per joint: rad or m, N·m or N (after saturation)
+  /// Per joint, N·m: the joint disturbance observer's τ̂_d (decoupled torque law with
+  /// joint_observer_hz > 0 only), cancelled on the joints its rule admits.
+  std::vector<int> tau_d;
   /// Per joint, the velocity interface only: the applied q̇* and the robot file's speed limit as
   /// a band (−1 for a joint without one).
   std::vector<int> qd_cmd, qd_cmd_min, qd_cmd_max;
