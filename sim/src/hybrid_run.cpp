@@ -137,9 +137,7 @@ HybridLogColumns addColumns(HybridLog& log, const task::HybridTask& task, bool v
   const int n = task.robot.dof();
   for (int j = 0; j < n; ++j) c.q.push_back(log.add("q" + std::to_string(j + 1)));
   for (int j = 0; j < n; ++j) c.tau.push_back(log.add("tau" + std::to_string(j + 1)));
-  const task::ControllerSettings& controller = task.settings.controller;
-  if (!velocity_interface && controller.law == task::ControllerSettings::Law::kDecoupled &&
-      controller.joint_observer_hz > 0) {
+  if (task.settings.controller.jointObserverOn()) {
     for (int j = 0; j < n; ++j) c.tau_d.push_back(log.add("tau_d" + std::to_string(j + 1)));
   }
   for (int i = 0; i < 6; ++i) c.sensor[i] = log.add("sensor_" + name(task::Quantity::kWrench, i));

@@ -180,9 +180,8 @@ void HybridController::reset(const Eigen::VectorXd& q, const Eigen::VectorXd& qd
   // pose's model inertia (observerCancelsJoint; docs/hybrid-control.md, "The joint disturbance
   // observer").
   for (int j = 0; j < dof_; ++j)
-    observer_cancels_[j] = gains_.joint_observer_hz > 0 &&
-                           gains_.law == task::ControllerSettings::Law::kDecoupled &&
-                           observerCancelsJoint(M_(j, j), gains_.joint_observer_hz);
+    observer_cancels_[j] =
+        gains_.jointObserverOn() && observerCancelsJoint(M_(j, j), gains_.joint_observer_hz);
   observer_.reset(qd);
   tau_applied_ = tau_last_finite_;
 }
@@ -362,8 +361,7 @@ void HybridController::observeJointDisturbance(const Eigen::VectorXd& q, const E
                                                const Vector6d& sensor) {
   // Not while taring: the sensor's bias is not known yet, and the observer would take it for a
   // wrench on the flange. A non-finite reading is skipped (the fault monitor reports it).
-  if (gains_.joint_observer_hz <= 0 || gains_.law != task::ControllerSettings::Law::kDecoupled)
-    return;
+  if (!gains_.jointObserverOn()) return;
   if (estimator_.taring()) {
     observer_.reset(qd);
   } else if (!sensor.allFinite()) {

@@ -241,6 +241,8 @@ struct ControllerSettings {
   /// decoupled law cancels on the joints heavy enough for it (control::observerCancelsJoint;
   /// docs/hybrid-control.md, "The joint disturbance observer"). 0 turns it off.
   double joint_observer_hz = 2.5;
+  /// The joint disturbance observer runs: the decoupled law (torque interface) with a cut-off.
+  bool jointObserverOn() const { return law == Law::kDecoupled && joint_observer_hz > 0; }
   /// On a plane contact with friction (`contact.friction` μ > 0): the decoupled law feeds the
   /// Coulomb friction of the sliding base forward, from the commanded normal force and centre of
   /// pressure (docs/hybrid-control.md, "Friction feed-forward"); with disturbance_compensation
