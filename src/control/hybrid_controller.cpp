@@ -476,7 +476,8 @@ const JointVector& HybridController::step(const Eigen::VectorXd& q, const Eigen:
   // Through an impact the loop sees its reference: no proportional term, the integral held.
   const Vector6d& wrench_fed_back =
       state_.force_loop_held ? command.wrench_ref : state_.wrench_task;
-  state_.wrench_command = forceCommand(command, wrench_fed_back, gains_, dt_, force_integral_task);
+  state_.wrench_command =
+      forceCommand(command, wrench_fed_back, V, gains_, dt_, force_integral_task);
   integral_force_world_.noalias() = A * force_integral_task;
   // The motion integral is kept in W: what it holds, a weight error, is fixed in W while T turns
   // along the path.

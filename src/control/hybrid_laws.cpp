@@ -11,11 +11,21 @@ bool onRim(const AxisCommand& command, const Vector6d& wrench_task, double rim_f
          rim_fraction * std::abs(wrench_task[2]) * command.support_radius;
 }
 
+bool turningBackFromRim(const AxisCommand& command, const Vector6d& wrench_task,
+                        const Vector6d& twist_task, double rim_fraction) {
+  return onRim(command, wrench_task, rim_fraction) &&
+         twist_task[3] * wrench_task[3] + twist_task[4] * wrench_task[4] < 0;
+}
+
 Vector6d forceCommand(const AxisCommand& command, const Vector6d& wrench_task,
-                      const task::ControllerSettings& gains, double dt, Vector6d& integral) {
-  // A face's moments: no proportional term while the base is flat (docs/hybrid-control.md,
-  // "Default gains").
+                      const Vector6d& twist_task, const task::ControllerSettings& gains, double dt,
+                      Vector6d& integral) {
+  // A face's moments: no proportional term while the base is flat, and no integration while it
+  // turns back from its rim (docs/hybrid-control.md, "Default gains").
   const bool flat = command.support_radius > 0 && !onRim(command, wrench_task, gains.rim_fraction);
+  const bool hold_moments =
+      gains.hold_moments_turning_back &&
+      turningBackFromRim(command, wrench_task, twist_task, gains.rim_fraction);
   Vector6d F_star = Vector6d::Zero();
   for (int i = 0; i < 6; ++i) {
     if (!command.force[i]) {
@@ -23,8 +33,10 @@ Vector6d forceCommand(const AxisCommand& command, const Vector6d& wrench_task,
       continue;
     }
     const double err = command.wrench_ref[i] - wrench_task[i];
-    integral[i] = std::clamp(integral[i] + err * dt, -gains.force_windup[i], gains.force_windup[i]);
     const bool support_moment = i == 3 || i == 4;  // about T's x and y (z: the plane's normal)
+    if (!(hold_moments && support_moment))
+      integral[i] =
+          std::clamp(integral[i] + err * dt, -gains.force_windup[i], gains.force_windup[i]);
     const double kp = flat && support_moment ? 0.0 : gains.force_kp[i];
     F_star[i] = command.wrench_ref[i] + kp * err + gains.force_ki[i] * integral[i];
   }

@@ -875,13 +875,15 @@ bool writesForceGain(const Reader& r, const YAML::Node& root, const char* key) {
 
 /// The decoupled torque law's force gains on a plane contact derived from the loop where the
 /// file gives none (docs/hybrid-control.md, "Default gains"): the damping K_vf on the rotations,
-/// and K_I on the normal force of a rigid plane.
+/// no proportional term on a face's moments, and K_I on the normal force of a rigid plane.
 void deriveForceGains(const Reader& r, const YAML::Node& root, HybridTask& task) {
   ControllerSettings& c = task.settings.controller;
   if (!c.decoupledTorque() || !isPlaneContact(task.contact.type)) return;
   const double period = task.settings.sim.dt;  // the torque interface runs every physics step
   if (!writesForceGain(r, root, "kd"))
     c.force_kd.tail<3>().setConstant(forceRotationDamping(period));
+  if (!writesForceGain(r, root, "kp") && task.contact.type == ContactType::kFaceOnPlane)
+    c.force_kp.segment<2>(3).setZero();
   if (task.settings.scene.plane.stiffness || writesForceGain(r, root, "ki")) return;
   if (!(c.force_kp[2] >= 0 && c.force_kp[2] < 1)) return;  // the law needs K_P < 1 (ibid.)
   c.force_ki[2] = rigidContactForceIntegral(c.force_kp[2], c.force_filter_hz, period);

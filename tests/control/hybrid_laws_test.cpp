@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "taskframe/spatial/types.hpp"
 
@@ -13,6 +14,8 @@ using control::AxisCommand;
 using control::Vector6d;
 
 namespace {
+
+const Vector6d kStill = Vector6d::Zero();  ///< V_T: the payload at rest
 
 /// z force-controlled and x, y moments force-controlled; the rest motion (the cylinder task).
 AxisCommand cylinderCommand() {
@@ -36,7 +39,7 @@ TEST_CASE("force law: F* = F_d + K_P e + K_I ∫e per force axis, zero and clear
   Vector6d integral;
   integral << 5, 5, 0.1, -0.001, 0.002, 5;  // motion axes hold leftovers
   const double dt = 0.001;
-  const Vector6d F = control::forceCommand(c, wrench, gains, dt, integral);
+  const Vector6d F = control::forceCommand(c, wrench, kStill, gains, dt, integral);
   for (int i : {0, 1, 5}) {
     CHECK(F[i] == 0);
     CHECK(integral[i] == 0);
@@ -60,22 +63,95 @@ TEST_CASE("force law: a face's moments get the proportional term only on the rim
   wrench << 0, 0, -2, 0.02, 0.0195, 0;  // the centre of pressure at 0.698 r: flat
   CHECK_FALSE(control::onRim(c, wrench, gains.rim_fraction));
   Vector6d integral = Vector6d::Zero();
-  Vector6d F = control::forceCommand(c, wrench, gains, 0.001, integral);
+  Vector6d F = control::forceCommand(c, wrench, kStill, gains, 0.001, integral);
   CHECK(F[3] == Approx(gains.force_ki[3] * integral[3]));  // the integral alone
   CHECK(F[4] == Approx(gains.force_ki[4] * integral[4]));
   CHECK(F[2] == Approx(-2.5 + 0.5 * -0.5 + gains.force_ki[2] * integral[2]));  // f_z keeps K_P
   wrench[4] = 0.0205;  // 0.712 r: on the rim
   CHECK(control::onRim(c, wrench, gains.rim_fraction));
   integral.setZero();
-  F = control::forceCommand(c, wrench, gains, 0.001, integral);
+  F = control::forceCommand(c, wrench, kStill, gains, 0.001, integral);
   CHECK(F[3] == Approx(-0.5 * 0.02 + gains.force_ki[3] * integral[3]));
   CHECK(F[4] == Approx(-0.5 * 0.0205 + gains.force_ki[4] * integral[4]));
   // Without a support (another contact) the term acts everywhere.
   c.support_radius = 0;
   wrench[4] = 0.0195;
   integral.setZero();
-  F = control::forceCommand(c, wrench, gains, 0.001, integral);
+  F = control::forceCommand(c, wrench, kStill, gains, 0.001, integral);
   CHECK(F[3] == Approx(-0.5 * 0.02 + gains.force_ki[3] * integral[3]));
+}
+
+TEST_CASE("force law: a base turning back from its rim is told apart by the rim's geometry") {
+  // Independent of the law's sign test: a face tilted by θ about an axis, resting on its lowest
+  // ring point p = ρ u; the payload pushes down there with f_z < 0, so the contact moment about
+  // the base centre is p × (0, 0, f_z). A rotation ω turns the face normal n by ω × n; it is the
+  // rotation back when it makes the angle between n and z smaller (finite difference).
+  AxisCommand c = cylinderCommand();
+  c.support_radius = 0.03;
+  task::ControllerSettings gains;
+  const double f_z = -2, rho = 0.028, theta = 1e-3;
+  for (double a : {0.3, 1.9, -2.4}) {  // the axis the face tilts about, any direction
+    const Eigen::Vector3d axis(std::cos(a), std::sin(a), 0);
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(theta, axis).toRotationMatrix();
+    const Eigen::Vector3d n = R.col(2);
+    // The lowest point of the face's rim: the in-plane direction that n leans towards.
+    const Eigen::Vector3d u = Eigen::Vector3d(n.x(), n.y(), 0).normalized();
+    const Eigen::Vector3d m = (rho * u).cross(Eigen::Vector3d(0, 0, f_z));
+    Vector6d wrench;
+    wrench << 0, 0, f_z, m.x(), m.y(), 0;
+    REQUIRE(control::onRim(c, wrench, gains.rim_fraction));
+    for (double b : {0.0, 0.7, 1.6, 2.5, 3.3, 4.4, 5.5}) {  // rotations about every horizontal axis
+      const Eigen::Vector3d w(std::cos(b), std::sin(b), 0);
+      const double h = 1e-6;
+      const double tilt_after = std::acos((Eigen::AngleAxisd(h, w) * n).z());
+      const double tilt_rate = (tilt_after - theta) / h;
+      if (std::abs(tilt_rate) < 1e-3) continue;  // about the tilt's own axis: neither way
+      Vector6d twist;
+      twist << 0.1, 0, 0, 0.002 * w.x(), 0.002 * w.y(), 0.5;  // sliding and turning about z too
+      INFO("tilt axis " << a << ", rotation " << b << ", tilt rate " << tilt_rate);
+      CHECK(control::turningBackFromRim(c, wrench, twist, gains.rim_fraction) == (tilt_rate < 0));
+    }
+    // Flat (the centre of pressure inside 0.7 r): never.
+    wrench.segment<2>(3) *= 0.5;
+    Vector6d twist;
+    twist << 0, 0, 0, -m.x(), -m.y(), 0;
+    CHECK_FALSE(control::turningBackFromRim(c, wrench, twist, gains.rim_fraction));
+  }
+}
+
+TEST_CASE("force law: the moment integrals hold while the base turns back from its rim") {
+  task::ControllerSettings gains;  // K_I 20/s on the moments, K_P 0.5
+  AxisCommand c = cylinderCommand();
+  c.wrench_ref[2] = -2;
+  c.support_radius = 0.02;
+  Vector6d wrench;
+  wrench << 0, 0, -2, 0.024, -0.032, 0;  // |m| = 0.04 N·m: on the rim
+  Vector6d integral;
+  integral << 0, 0, 0.01, 0.003, -0.002, 0;
+  Vector6d back;  // ω · m < 0
+  back << 0.05, 0, 0, -0.002, 0.001, 0;
+  Vector6d F = control::forceCommand(c, wrench, back, gains, 0.001, integral);
+  CHECK(integral[3] == 0.003);  // held
+  CHECK(integral[4] == -0.002);
+  CHECK(integral[2] == Approx(0.01).margin(1e-15));  // f_z's error is zero: unchanged either way
+  CHECK(F[3] == Approx(-0.5 * 0.024 + gains.force_ki[3] * 0.003).epsilon(1e-12));  // K_P acts
+  CHECK(F[4] == Approx(-0.5 * -0.032 + gains.force_ki[4] * -0.002).epsilon(1e-12));
+  // Tipping further onto the rim (ω · m > 0): the integral runs, as it does flat.
+  const Vector6d further = -back;
+  F = control::forceCommand(c, wrench, further, gains, 0.001, integral);
+  CHECK(integral[3] == Approx(0.003 - 0.024 * 0.001).epsilon(1e-12));
+  CHECK(integral[4] == Approx(-0.002 + 0.032 * 0.001).epsilon(1e-12));
+  // Without the law's constant the integral runs turning back too.
+  gains.hold_moments_turning_back = false;
+  integral << 0, 0, 0.01, 0.003, -0.002, 0;
+  control::forceCommand(c, wrench, back, gains, 0.001, integral);
+  CHECK(integral[3] == Approx(0.003 - 0.024 * 0.001).epsilon(1e-12));
+  // Without a support (another contact) there is no rim: the integral runs.
+  gains.hold_moments_turning_back = true;
+  c.support_radius = 0;
+  integral << 0, 0, 0.01, 0.003, -0.002, 0;
+  control::forceCommand(c, wrench, back, gains, 0.001, integral);
+  CHECK(integral[3] == Approx(0.003 - 0.024 * 0.001).epsilon(1e-12));
 }
 
 TEST_CASE("force law: the integral stops at ±force_windup") {
@@ -84,9 +160,9 @@ TEST_CASE("force law: the integral stops at ±force_windup") {
   const AxisCommand c = cylinderCommand();
   Vector6d wrench = Vector6d::Zero();  // a lasting error of −10 N on z
   Vector6d integral = Vector6d::Zero();
-  for (int k = 0; k < 1000; ++k) control::forceCommand(c, wrench, gains, 0.001, integral);
+  for (int k = 0; k < 1000; ++k) control::forceCommand(c, wrench, kStill, gains, 0.001, integral);
   CHECK(integral[2] == -0.05);  // unclamped: −10 N · 1 s
-  const Vector6d F = control::forceCommand(c, wrench, gains, 0.001, integral);
+  const Vector6d F = control::forceCommand(c, wrench, kStill, gains, 0.001, integral);
   CHECK(F[2] == Approx(-10 + gains.force_kp[2] * -10 + gains.force_ki[2] * -0.05));
 }
 

@@ -76,12 +76,6 @@ void requireMissed(const task::HybridTask& task,
   CHECK_FALSE(v.met);
 }
 
-/// The variant with this `controller:` section must miss the envelope's targets.
-void requireMissedWith(Edits edits, const std::string& controller) {
-  edits.push_back({"sim: {", "controller: " + controller + "\nsim: {"});
-  requireMissed(variant(edits));
-}
-
 /// The task must meet the envelope's targets.
 void requireMet(const task::HybridTask& task,
                 const sim::HybridRunOptions& options = shortOptions(-1)) {
@@ -95,6 +89,16 @@ void requireMet(const task::HybridTask& task,
 
 void requireEnvelope(const Edits& edits, bool file_path = false) {
   requireMet(variant(edits, false, file_path));
+}
+
+/// The law as it was until the moment integrals held while the base turns back from its rim
+/// (docs/hybrid-control.md, "Default gains"): the integral running there, and the moments'
+/// proportional term (0.5) on the rim. The control experiments of the rounds before it found
+/// what they name under this law; with the hold their samples meet the targets either way.
+task::HybridTask beforeTheHold(task::HybridTask task) {
+  task.settings.controller.hold_moments_turning_back = false;
+  task.settings.controller.force_kp.segment<2>(3).setConstant(0.5);
+  return task;
 }
 
 }  // namespace
@@ -297,17 +301,21 @@ TEST_CASE(
   REQUIRE(variant(kHeavyNarrowBase).settings.controller.force_kd[3] ==
           task::forceRotationDamping(1e-3));
   requireEnvelope(kHeavyNarrowBase);
-  // The damping alone, as its control below has it: the joint disturbance observer off.
+  // The damping alone, as its control below has it: the joint disturbance observer off, the law
+  // before the moment integrals' hold.
   Edits without_observer = kHeavyNarrowBase;
   without_observer.push_back({"sim: {", "controller: {joint_observer_hz: 0}\nsim: {"});
-  requireEnvelope(without_observer);
+  requireMet(beforeTheHold(variant(without_observer)));
 }
 
 TEST_CASE("with the force axes' former damping (40/s) the heavy payload still rocks at 0.3 s") {
-  // The control experiment of the test above: the same task with controller.force.kd = 40, and
-  // the joint disturbance observer off, as in the round that found it: with the observer the
-  // sample meets its targets at 40/s too.
-  requireMissedWith(kHeavyNarrowBase, "{force: {kd: 40}, joint_observer_hz: 0}");
+  // The control experiment of the test above: the same task with controller.force.kd = 40, the
+  // joint disturbance observer off and the law before the moment integrals' hold, as in the
+  // round that found it: with the observer, or with the hold, the sample meets its targets at
+  // 40/s too.
+  Edits edits = kHeavyNarrowBase;
+  edits.push_back({"sim: {", "controller: {force: {kd: 40}, joint_observer_hz: 0}\nsim: {"});
+  requireMissed(beforeTheHold(variant(edits)));
 }
 
 namespace {
@@ -320,39 +328,64 @@ task::HybridTask dataTask(const std::string& name, const Edits& edits = {}) {
 
 }  // namespace
 
-TEST_CASE("a base landing on its rim at the touch is tipped back flat within the settling") {
-  // 0.28 kg on a 2.3 cm base at −3.91 N, the model's payload 46 % light: the touch puts the base
-  // on its rim, where the measured moment is the support's whole capacity. The moments'
-  // proportional term acts there (the estimate's centre of pressure beyond 0.7 r), and its answer
-  // to that moment tips the base back flat: f_z max 0.037 N after the settling. Without it (the
-  // test below) the integral alone is slower and overshoots onto the other rim: 0.47 N against
-  // the 0.39 N bound.
+TEST_CASE("a base landing on its rim at the touch lands flat: the moment integral holds") {
+  // Arc sample 157 (tests/hybrid/data/envelope_rim_landing.yaml; docs/hybrid-control.md,
+  // "Default gains"): 0.28 kg on a 2.3 cm base at −3.91 N, the model's payload 46 % light. The
+  // touch puts the base on its rim, where the estimate's moment is the support's whole
+  // capacity. The moment integrals hold while the base turns back from there, and it lands
+  // flat: f_z max 0.039 N after the settling. Integrating on (the control below) they gather
+  // the rim's moment while it turns back, and it lands past the support onto the other rim:
+  // 0.55 N against the 0.39 N bound.
   requireMet(dataTask("envelope_rim_landing.yaml"),  // arc sample 157
              sim::HybridRunOptions{});               // the campaign's start, 1 cm up
+  // Before the hold, the moments' proportional term on the rim was what tipped the base back
+  // before the integral overshot: it meets the targets that way too.
+  requireMet(beforeTheHold(dataTask("envelope_rim_landing.yaml")), sim::HybridRunOptions{});
 }
 
-TEST_CASE("without the moments' proportional term the base still rocks on its rim at 0.3 s") {
-  requireMissed(
-      dataTask("envelope_rim_landing.yaml",
-               {{"controller:\n", "controller:\n  force: {kp: [0.5, 0.5, 0.5, 0, 0, 0.5]}\n"}}),
-      sim::HybridRunOptions{});
+TEST_CASE("with neither the hold nor a moment term on the rim the base rocks at 0.3 s") {
+  // The control experiment of both runs above: the integral running while the base turns back,
+  // and no proportional term on the moments (today's default).
+  task::HybridTask task = dataTask("envelope_rim_landing.yaml");
+  task.settings.controller.hold_moments_turning_back = false;
+  requireMissed(task, sim::HybridRunOptions{});
+}
+
+TEST_CASE("a heavy payload after a light touch lands flat without a moment term on the rim") {
+  // Arc sample 111 (tests/hybrid/data/envelope_light_touch_landing.yaml; docs/hybrid-control.md,
+  // "Default gains"): 3.53 kg on a 3.5 cm base at −1.04 N, whose support holds 0.034 N·m. The
+  // touch bounces the base off the plane for 47 ms and it lands on its rim. With no
+  // proportional term on the moments it turns back only as fast as the integral's held moment
+  // drives it, and lands 0.41 s after the touch with f_z 0.20 N off. With the term on the rim
+  // (the test below, controller.force.kp 0.5) it turns back faster, lands 0.31 s after the
+  // touch, and that landing bounces: f_z 0.55 N short for 10 ms, 0.37 N off over the 10 ms mean
+  // against the 0.3 N bound.
+  requireMet(dataTask("envelope_light_touch_landing.yaml"), sim::HybridRunOptions{});
+}
+
+TEST_CASE("with the moments' proportional term on the rim the heavy payload lands hard") {
+  requireMissed(dataTask("envelope_light_touch_landing.yaml",
+                         {{"controller:\n", "controller:\n  force: {kp: 0.5}\n"}}),
+                sim::HybridRunOptions{});
 }
 
 TEST_CASE("a tall heavy payload on a narrow base: no moment term while the base is flat") {
   // Sample 193 of the spline campaign (tests/hybrid/data/envelope_flat_moments.yaml;
   // docs/hybrid-control.md, "Default gains"): 3.0 kg, 23.6 cm tall, on a 2.3 cm base at −1.94 N
   // (the support holds 0.045 N·m), 0.19 m/s, the joint disturbance observer off (with it the
-  // pair below meets its targets either way). The moments' proportional term acts only while the
-  // base is on its rim: f_z max 0.22 N after the settling. With it on every step (the test
-  // below) it turns the estimate's fast content into commanded moment while the base is flat,
-  // and the base goes from rim to rim 0.38 s into the slide: 0.34 N against the 0.3 N bound.
+  // pair below meets its targets either way). Under the law before the moment integrals' hold
+  // the moments' proportional term acted only while the base was on its rim: f_z max 0.22 N
+  // after the settling. With it on every step (the test below) it turns the estimate's fast
+  // content into commanded moment while the base is flat, and the base goes from rim to rim
+  // 0.38 s into the slide: 0.34 N against the 0.3 N bound. Today's default has no term there.
   requireMet(dataTask("envelope_flat_moments.yaml"), sim::HybridRunOptions{});
+  requireMet(beforeTheHold(dataTask("envelope_flat_moments.yaml")), sim::HybridRunOptions{});
 }
 
 TEST_CASE("with the moments' proportional term while flat too the tall payload rocks") {
-  // The control experiment of the test above: the term on every step
-  // (ControllerSettings::rim_fraction = 0).
-  task::HybridTask task = dataTask("envelope_flat_moments.yaml");
+  // The control experiment of the test above under the law before the hold: the term on every
+  // step (ControllerSettings::rim_fraction = 0). With the hold it meets the targets either way.
+  task::HybridTask task = beforeTheHold(dataTask("envelope_flat_moments.yaml"));
   task.settings.controller.rim_fraction = 0;
   requireMissed(task, sim::HybridRunOptions{});
 }
@@ -404,13 +437,16 @@ TEST_CASE("a heavy payload tipped onto its rim by the touch: the rotation damped
   // after the settling, the base on at least 5 of its 8 ring points. At the motion loop's 75/s
   // (the test below) it rocks from rim to rim for 0.35 s: 0.36 N against the 0.3 N bound.
   requireMet(dataTask("envelope_touch_rocking.yaml"), sim::HybridRunOptions{});
+  requireMet(beforeTheHold(dataTask("envelope_touch_rocking.yaml")), sim::HybridRunOptions{});
 }
 
 TEST_CASE("with the rotations damped at the motion loop's 75/s the heavy payload still rocks") {
-  requireMissed(
-      dataTask("envelope_touch_rocking.yaml",
-               {{"controller:\n", "controller:\n  force: {kd: [40, 40, 40, 75, 75, 75]}\n"}}),
-      sim::HybridRunOptions{});
+  // Under the law before the moment integrals' hold, as in the round that found it: with the
+  // hold the sample meets its targets at 75/s too.
+  requireMissed(beforeTheHold(dataTask(
+                    "envelope_touch_rocking.yaml",
+                    {{"controller:\n", "controller:\n  force: {kd: [40, 40, 40, 75, 75, 75]}\n"}})),
+                sim::HybridRunOptions{});
 }
 
 TEST_CASE(

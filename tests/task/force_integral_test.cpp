@@ -145,3 +145,22 @@ TEST_CASE("the rotations' damping is the default where the file gives none") {
   // A contact that is not a plane keeps the motion axes' K_d: the peg's rotations comply.
   CHECK(shippedWith("peg_in_hole.yaml", "", "").settings.controller.force_kd[3] == 75);
 }
+
+TEST_CASE("a face's moments have no proportional term by default, as written otherwise") {
+  // docs/hybrid-control.md, "Default gains": with the moment integrals held while the base turns
+  // back from its rim, the term on the rim no longer pays on the campaigns.
+  const task::Vector6d& kp = slideWith("", "").settings.controller.force_kp;
+  CHECK(kp[3] == 0);
+  CHECK(kp[4] == 0);
+  CHECK(kp[2] == 0.5);  // the normal force and the motion axes keep theirs
+  CHECK(kp[5] == 0.5);
+  // Written, it wins (on the rim, ControllerSettings::rim_fraction); with another law, or on
+  // the velocity interface, the default stays; the peg's and the crank's moments keep theirs.
+  CHECK(slideWith("sim: {", "controller: {force: {kp: 0.4}}\nsim: {")
+            .settings.controller.force_kp[3] == 0.4);
+  for (const char* other :
+       {"controller: {law: impedance}\nsim: {", "controller: {interface: velocity}\nsim: {"})
+    CHECK(slideWith("sim: {", other).settings.controller.force_kp[4] == 0.5);
+  CHECK(shippedWith("peg_in_hole.yaml", "", "").settings.controller.force_kp[3] == 0.5);
+  CHECK(shippedWith("turn_crank.yaml", "", "").settings.controller.force_kp[3] == 0.5);
+}

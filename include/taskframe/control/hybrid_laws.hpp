@@ -49,12 +49,21 @@ struct AxisCommand {
 /// close to it. False without a support (command.support_radius = 0).
 bool onRim(const AxisCommand& command, const Vector6d& wrench_task, double rim_fraction);
 
+/// Whether a face's base on its rim (onRim) is turning back towards flat: its rotation about T's
+/// x and y against the rim's moment, ω · m < 0. The rim's moment about the base centre is
+/// m = ρ f_z (u × z) for the contact point ρ u (f_z < 0 pressing), and the face tilts further
+/// onto that point while ω · (z × u) > 0, so ω · m < 0 is the rotation back.
+bool turningBackFromRim(const AxisCommand& command, const Vector6d& wrench_task,
+                        const Vector6d& twist_task, double rim_fraction);
+
 /// Force axes: F* = F_d + K_P (F_d − F̂) + K_I ∫ (F_d − F̂) dt with the integral clamped to
 /// ±force_windup (docs/control-reference.md 3); on motion axes F* = 0 and the integral is
 /// cleared. `integral` (N·s, N·m·s) is advanced by one step of `dt` (s). On the moment axes of a
-/// face's support (command.support_radius > 0) the proportional term acts only while onRim.
+/// face's support (command.support_radius > 0) the proportional term acts only while onRim, and
+/// the integral holds while turningBackFromRim (`twist_task` V_T, m/s and rad/s, T coordinates).
 Vector6d forceCommand(const AxisCommand& command, const Vector6d& wrench_task,
-                      const task::ControllerSettings& gains, double dt, Vector6d& integral);
+                      const Vector6d& twist_task, const task::ControllerSettings& gains, double dt,
+                      Vector6d& integral);
 
 /// The commanded task acceleration (m/s², rad/s²). Motion axes: the PID
 /// a_T = V̇_d + K_d (V_d − V_T) + K_p e_T + K_i ∫ e_T dt; force axes: velocity damping

@@ -192,7 +192,8 @@ struct ControllerSettings {
   /// K_d but not K_i, K_i = 0.
   Vector6d motion_ki = Vector6d::Constant(kMotionBandwidth * kMotionBandwidth * kMotionBandwidth);
   /// Dimensionless, on force axes. On the moments of a face on a plane it acts only while the
-  /// base is on its rim (rim_fraction).
+  /// base is on its rim (rim_fraction), and where the file gives none the decoupled law has none
+  /// there (readHybridTask; docs/hybrid-control.md, "Default gains").
   Vector6d force_kp = Vector6d::Constant(0.5);
   /// 1/s, on force axes. Where the file gives none, the normal force of a rigid plane contact
   /// (the decoupled torque law) gets rigidContactForceIntegral instead (readHybridTask).
@@ -218,6 +219,12 @@ struct ControllerSettings {
   /// on the rim its answer to the rim's moment tips the base back flat (docs/hybrid-control.md,
   /// "Default gains"). The law's constant, not a file key; 0 gives the term everywhere.
   double rim_fraction = 0.7;
+  /// On a face on a plane the moment integrals hold while the base turns back from its rim
+  /// (control::turningBackFromRim): there the estimate's moment is the rim's reaction, not a
+  /// model error, and what the integral gathers against it while the base turns back is a moment
+  /// that tips the base onto the opposite rim when it lands (conditional integration;
+  /// docs/hybrid-control.md, "Default gains"). The law's constant, not a file key.
+  bool hold_moments_turning_back = true;
   double force_filter_hz = 50.0;  ///< cutoff of the first-order low-pass on the estimated wrench
   double dls_damping = 0.01;      ///< λ of damped least squares near singularities
   /// `controller.posture`: the posture task of a 7-joint arm in the null space of the task,
