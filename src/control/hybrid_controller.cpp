@@ -298,8 +298,7 @@ void HybridController::decoupledTorque(const Eigen::VectorXd& q, const Eigen::Ve
   tau_.noalias() = M_ * qdd_;
   tau_ += n_;
   // The observer's τ̂_d, what the model of the arm misses (its friction, its links' errors).
-  for (int j = 0; j < dof_; ++j)
-    if (observer_cancels_[j]) tau_[j] -= observer_.estimate()[j];
+  tau_ += cancelledDisturbance();
   // The identified mass δm with the COM, along the contact: δm [P a; r_oc × P a] (W).
   Vector6d wrench_world = A * wrench_task + wrench_held_world_;
   const Eigen::Vector3d f_mass = mass_fit_.correction() * accel_com_untransmitted_world_;
@@ -378,15 +377,19 @@ void HybridController::handOverToObserver() {
   // cancels its share on the joints it acts on, −S_c τ̂_d, whose task acceleration is
   // a = J_o M⁻¹ (−S_c τ̂_d) (W); the integral gives up the same acceleration, K_i ∫e −= Aᵀ a, so
   // the sum of the two stays what it was (a bumpless transfer, as at a phase switch).
-  JointVector tau_observer = JointVector::Zero(dof_);
-  for (int j = 0; j < dof_; ++j)
-    if (observer_cancels_[j]) tau_observer[j] = -observer_.estimate()[j];
   const Matrix6d A = spatial::rotate6(state_.T_world_task.linear());
-  const Vector6d a_task = A.transpose() * (J_ * M_.llt().solve(tau_observer));
+  const Vector6d a_task = A.transpose() * (J_ * M_.llt().solve(cancelledDisturbance()));
   Vector6d integral_task = A.transpose() * integral_motion_world_;
   for (int i = 0; i < 6; ++i)
     if (gains_.motion_ki[i] > 0) integral_task[i] -= a_task[i] / gains_.motion_ki[i];
   integral_motion_world_ = A * integral_task;
+}
+
+JointVector HybridController::cancelledDisturbance() const {
+  JointVector tau = JointVector::Zero(dof_);
+  for (int j = 0; j < dof_; ++j)
+    if (observer_cancels_[j]) tau[j] = -observer_.estimate()[j];
+  return tau;
 }
 
 void HybridController::holdThroughImpact(const AxisCommand& command) {

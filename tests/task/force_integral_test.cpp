@@ -59,6 +59,11 @@ bool changesSign(const std::vector<double>& w) {
 }
 
 /// The shipped task `name` (tasks/) with `from` replaced by `to`.
+/// `controller:` sections (before the main task's `sim:`) whose law or interface derives no
+/// force gain: the defaults stay there.
+constexpr const char* kOtherLawOrInterface[] = {"controller: {law: impedance}\nsim: {",
+                                                "controller: {interface: velocity}\nsim: {"};
+
 task::HybridTask shippedWith(const std::string& name, const std::string& from,
                              const std::string& to) {
   const std::string file = std::string(TASKFRAME_SOURCE_DIR) + "/tasks/" + name;
@@ -139,8 +144,7 @@ TEST_CASE("the rotations' damping is the default where the file gives none") {
   // Written, it wins; with another law, or on the velocity interface, the default stays.
   CHECK(slideWith("sim: {", "controller: {force: {kd: 30}}\nsim: {")
             .settings.controller.force_kd[4] == 30);
-  for (const char* other :
-       {"controller: {law: impedance}\nsim: {", "controller: {interface: velocity}\nsim: {"})
+  for (const char* other : kOtherLawOrInterface)
     CHECK(slideWith("sim: {", other).settings.controller.force_kd[3] == 75);
   // A contact that is not a plane keeps the motion axes' K_d: the peg's rotations comply.
   CHECK(shippedWith("peg_in_hole.yaml", "", "").settings.controller.force_kd[3] == 75);
@@ -158,8 +162,7 @@ TEST_CASE("a face's moments have no proportional term by default, as written oth
   // the velocity interface, the default stays; the peg's and the crank's moments keep theirs.
   CHECK(slideWith("sim: {", "controller: {force: {kp: 0.4}}\nsim: {")
             .settings.controller.force_kp[3] == 0.4);
-  for (const char* other :
-       {"controller: {law: impedance}\nsim: {", "controller: {interface: velocity}\nsim: {"})
+  for (const char* other : kOtherLawOrInterface)
     CHECK(slideWith("sim: {", other).settings.controller.force_kp[4] == 0.5);
   CHECK(shippedWith("peg_in_hole.yaml", "", "").settings.controller.force_kp[3] == 0.5);
   CHECK(shippedWith("turn_crank.yaml", "", "").settings.controller.force_kp[3] == 0.5);

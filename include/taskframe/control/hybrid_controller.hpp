@@ -159,6 +159,8 @@ class HybridController {
                                const Vector6d& sensor);
   /// At the observer's first sample: the motion integral gives up what the observer now cancels.
   void handOverToObserver();
+  /// −S_c τ̂_d (N·m): the observer's estimate on the joints it is cancelled on, zero elsewhere.
+  JointVector cancelledDisturbance() const;
   /// Sets state().force_loop_held: through an impact along a plane's normal, its aftermath and
   /// the wrench filter's memory of it.
   void holdThroughImpact(const AxisCommand& command);
