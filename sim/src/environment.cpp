@@ -78,6 +78,22 @@ class PlaneEnvironment final : public Environment {
   btRigidBody* plane_ = nullptr;
 };
 
+/// What the payload applied through a joint to the fixed world in the last step (a single
+/// point), moments about `p_world_o`. Bullet's feedback is the force on the payload (body A) and
+/// the torque about its COM; the payload applies their opposite, moved to o:
+/// m_o = −(τ_c + (c − o) × f).
+ContactWrench jointWrench(const btJointFeedback& feedback, const PayloadState& payload,
+                          const Eigen::Vector3d& p_world_o) {
+  ContactWrench c;
+  const Eigen::Vector3d f_on_payload = toEigen(feedback.m_appliedForceBodyA);
+  const Eigen::Vector3d m_on_payload_com = toEigen(feedback.m_appliedTorqueBodyA);
+  const Eigen::Vector3d p_com = toEigen(payload.body->getCenterOfMassPosition());
+  c.force_world = -f_on_payload;
+  c.moment_world = -(m_on_payload_com + (p_com - p_world_o).cross(f_on_payload));
+  c.points = 1;
+  return c;
+}
+
 // --- The block with a hole ----------------------------------------------------------------
 
 /// A box of half extents `half` at `T` (in the compound's frame), with a 0.1 mm collision margin
@@ -89,11 +105,10 @@ void addBox(World& world, btCompoundShape& compound, const Eigen::Vector3d& half
   compound.addChildShape(toBt(T), box);
 }
 
-/// The block with a hole, in the hole frame (mouth centre, z out of the hole): per sector a wall
-/// box below the chamfer, a chamfer box at 45° and a top-plate box around it; a floor box.
-btCompoundShape* holeShape(World& world, const CylinderSceneOptions::Hole& h) {
-  auto* compound = world.keep(std::make_unique<btCompoundShape>());
-  constexpr double t = 0.01;      // m, wall, chamfer and floor thickness
+/// The block's walls, in the hole frame (mouth centre, z out of the hole): per sector a wall box
+/// below the chamfer, a chamfer box at 45° and a top-plate box around it.
+void addWalls(World& world, btCompoundShape& compound, const CylinderSceneOptions::Hole& h) {
+  constexpr double t = 0.01;      // m, wall and chamfer thickness
   constexpr double plate = 0.03;  // m, width of the top plate around the chamfer
   const int n = h.segments;
   const double half_angle = kPi / n;
@@ -106,7 +121,7 @@ btCompoundShape* holeShape(World& world, const CylinderSceneOptions::Hole& h) {
     T.linear() = about_axis.toRotationMatrix();
     T.translation() =
         about_axis * Eigen::Vector3d(h.radius + 0.5 * t, 0, -h.chamfer - 0.5 * wall_height);
-    addBox(world, *compound, {0.5 * t, sector(h.radius + t), 0.5 * wall_height}, T);
+    addBox(world, compound, {0.5 * t, sector(h.radius + t), 0.5 * wall_height}, T);
     if (h.chamfer > 0) {
       // The cone r = radius + chamfer + z (z in [−chamfer, 0]); the box's inner face lies on it,
       // its thickness along the outward normal (1, −1)/√2 of the (r, z) plane.
@@ -116,32 +131,80 @@ btCompoundShape* holeShape(World& world, const CylinderSceneOptions::Hole& h) {
           (about_axis * Eigen::AngleAxisd(0.25 * kPi, Eigen::Vector3d::UnitY())).toRotationMatrix();
       C.translation() = about_axis * Eigen::Vector3d(h.radius + 0.5 * h.chamfer + 0.5 * t * s2, 0,
                                                      -0.5 * h.chamfer - 0.5 * t * s2);
-      addBox(world, *compound, {0.5 * t, sector(h.radius + h.chamfer + t), h.chamfer * s2}, C);
+      addBox(world, compound, {0.5 * t, sector(h.radius + h.chamfer + t), h.chamfer * s2}, C);
     }
     Eigen::Isometry3d P = Eigen::Isometry3d::Identity();
     P.linear() = about_axis.toRotationMatrix();
     P.translation() = about_axis * Eigen::Vector3d(h.radius + h.chamfer + 0.5 * plate, 0, -0.5 * t);
-    addBox(world, *compound, {0.5 * plate, sector(h.radius + h.chamfer + plate), 0.5 * t}, P);
+    addBox(world, compound, {0.5 * plate, sector(h.radius + h.chamfer + plate), 0.5 * t}, P);
   }
+}
+
+/// The hole's floor box, in the hole frame.
+void addFloor(World& world, btCompoundShape& compound, const CylinderSceneOptions::Hole& h) {
+  constexpr double t = 0.01;  // m, floor thickness
   Eigen::Isometry3d F = Eigen::Isometry3d::Identity();
   F.translation() = Eigen::Vector3d(0, 0, -h.depth - 0.5 * t);
-  addBox(world, *compound, {h.radius + t, h.radius + t, 0.5 * t}, F);
-  return compound;
+  addBox(world, compound, {h.radius + t, h.radius + t, 0.5 * t}, F);
 }
 
 /// A static, frictionless block (the peg-in-hole model's natural constraints) whose round hole
-/// the peg enters; the peg touches it through rings of spheres on its base and side.
+/// the peg enters; the peg touches it through rings of spheres on its base and side. A fitted
+/// pair (the hole of the peg's radius) has walls no contact can simulate at zero clearance: they
+/// let the peg through, and a cylindrical joint holds it on the axis from the start, free along
+/// and about it (v_x = v_y = w_x = w_y = 0 exactly, the joint's reaction the walls'); the floor
+/// still collides.
 class HoleEnvironment final : public Environment {
  public:
   HoleEnvironment(World& world, const CylinderSceneOptions::Hole& hole)
       : world_(world), hole_(hole) {
-    block_ = addStaticBody(world, holeShape(world, hole), hole.T_world_hole, 0.0);
+    auto* walls = world.keep(std::make_unique<btCompoundShape>());
+    addWalls(world, *walls, hole);
+    if (!hole.fitted) {
+      addFloor(world, *walls, hole);
+      block_ = addStaticBody(world, walls, hole.T_world_hole, 0.0);
+      return;
+    }
+    block_ = addStaticBody(world, walls, hole.T_world_hole, 0.0, kGroupRobot | kGroupTool);
+    auto* floor = world.keep(std::make_unique<btCompoundShape>());
+    addFloor(world, *floor, hole);
+    floor_ = addStaticBody(world, floor, hole.T_world_hole, 0.0);
   }
-  ~HoleEnvironment() override { world_.dynamicsWorld().removeRigidBody(block_); }
+  ~HoleEnvironment() override {
+    if (joint_) world_.dynamicsWorld().removeConstraint(joint_.get());
+    if (floor_) world_.dynamicsWorld().removeRigidBody(floor_);
+    world_.dynamicsWorld().removeRigidBody(block_);
+  }
+
+  /// A fitted pair's joint: the hole frame in the payload's COM frame and in the world, its
+  /// translation along and rotation about z free (a lower limit above the upper one), the rest
+  /// locked.
+  void attach(btRigidBody& payload) override {
+    if (!hole_.fitted) return;
+    const btTransform T_world_hole = toBt(hole_.T_world_hole);
+    const btTransform T_com_hole = payload.getCenterOfMassTransform().inverse() * T_world_hole;
+    joint_ = std::make_unique<btGeneric6DofSpring2Constraint>(
+        payload, btTypedConstraint::getFixedBody(), T_com_hole, T_world_hole);
+    joint_->setLinearLowerLimit(btVector3(0, 0, 1));
+    joint_->setLinearUpperLimit(btVector3(0, 0, -1));
+    joint_->setAngularLowerLimit(btVector3(0, 0, 1));
+    joint_->setAngularUpperLimit(btVector3(0, 0, -1));
+    feedback_ = std::make_unique<btJointFeedback>();
+    joint_->setJointFeedback(feedback_.get());
+    joint_->enableFeedback(true);
+    world_.dynamicsWorld().addConstraint(joint_.get(), true);
+  }
 
   ContactWrench contact(const PayloadState& payload,
                         const Eigen::Vector3d& p_world_o) const override {
-    return manifoldWrench(world_, *payload.body, p_world_o);
+    ContactWrench c = manifoldWrench(world_, *payload.body, p_world_o);
+    if (joint_) {
+      const ContactWrench walls = jointWrench(*feedback_, payload, p_world_o);
+      c.force_world += walls.force_world;
+      c.moment_world += walls.moment_world;
+      c.points += walls.points;
+    }
+    return c;
   }
   bool touchesPayloadSide() const override { return true; }
 
@@ -161,6 +224,9 @@ class HoleEnvironment final : public Environment {
   World& world_;
   CylinderSceneOptions::Hole hole_;
   btRigidBody* block_ = nullptr;
+  btRigidBody* floor_ = nullptr;  // a fitted pair's floor, apart from its walls
+  std::unique_ptr<btGeneric6DofSpring2Constraint> joint_;
+  std::unique_ptr<btJointFeedback> feedback_;
 };
 
 // --- The crank ----------------------------------------------------------------------------
@@ -190,15 +256,7 @@ class CrankEnvironment final : public Environment {
 
   ContactWrench contact(const PayloadState& payload,
                         const Eigen::Vector3d& p_world_o) const override {
-    // The feedback is the force on the payload and the torque about its COM; the payload applies
-    // their opposite to the crank, moved to o: m_o = −(τ_c + (c − o) × f).
-    ContactWrench c;
-    const Eigen::Vector3d f_on_payload = toEigen(feedback_->m_appliedForceBodyA);
-    const Eigen::Vector3d m_on_payload_com = toEigen(feedback_->m_appliedTorqueBodyA);
-    const Eigen::Vector3d p_com = toEigen(payload.body->getCenterOfMassPosition());
-    c.force_world = -f_on_payload;
-    c.moment_world = -(m_on_payload_com + (p_com - p_world_o).cross(f_on_payload));
-    c.points = 1;
+    ContactWrench c = jointWrench(*feedback_, payload, p_world_o);
     c.cop_world = crank_.center;
     return c;
   }
@@ -268,6 +326,7 @@ void addEnvironment(const task::HybridTask& task, CylinderSceneOptions& options)
     h.radius = scene.hole->radius;
     h.depth = scene.hole->depth;
     h.chamfer = scene.hole->chamfer;
+    h.fitted = scene.hole->fits(scene.payload.radius);
     options.hole = h;
   }
   if (scene.crank) {
@@ -277,14 +336,14 @@ void addEnvironment(const task::HybridTask& task, CylinderSceneOptions& options)
 }
 
 btRigidBody* addStaticBody(World& world, btCollisionShape* shape, const Eigen::Isometry3d& T_world,
-                           double friction) {
+                           double friction, int collides_with) {
   btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape);
   info.m_startWorldTransform = toBt(T_world);
   info.m_friction = friction;
   info.m_rollingFriction = 0;
   info.m_spinningFriction = 0;
   btRigidBody* body = world.keep(std::make_unique<btRigidBody>(info));
-  world.addRigidBody(body, kGroupEnvironment, kGroupPayload | kGroupRobot | kGroupTool);
+  world.addRigidBody(body, kGroupEnvironment, collides_with);
   return body;
 }
 

@@ -809,13 +809,22 @@ void checkContactScene(const Reader& r, const YAML::Node& root, const HybridTask
     if (!scene.hole) r.fail(contact_node, "contact 'peg-in-hole' needs a scene.hole");
     const SceneSettings::Hole& h = *scene.hole;
     const YAML::Node hole = scenePart(r, root, "hole");
-    if (!(h.radius > scene.payload.radius))
-      r.fail(hole, "hole radius " + str(h.radius) +
-                       " m leaves no clearance around the peg (payload radius " +
+    if (h.radius < scene.payload.radius)
+      r.fail(hole, "hole radius " + str(h.radius) + " m is below the peg's (payload radius " +
                        str(scene.payload.radius) + " m)");
+    // A fitted pair (no clearance) holds the peg on the axis from the start: nothing to catch.
+    const bool fitted = h.fits(scene.payload.radius);
+    if (fitted && h.misalignment.norm() > 0)
+      r.fail(hole,
+             "a hole of the peg's radius is a fitted pair: the peg starts on its axis, so "
+             "its misalignment must be [0, 0]");
+    if (fitted && h.chamfer > 0)
+      r.fail(hole,
+             "a hole of the peg's radius is a fitted pair: the peg is on its axis from the "
+             "start, so a chamfer would catch nothing (chamfer must be 0)");
     // The tip's rim lands on the chamfer (radii radius .. radius + chamfer) or inside the hole.
     const double reach = h.radius + h.chamfer - scene.payload.radius;
-    if (h.misalignment.norm() >= reach) {
+    if (!fitted && h.misalignment.norm() >= reach) {
       std::ostringstream m;
       m << "the peg's misalignment " << h.misalignment.norm()
         << " m misses the mouth: its tip lands beside the chamfer unless the misalignment is "

@@ -104,3 +104,32 @@ TEST_CASE(
        << 100 * without.normalized(at("m_y"), at("f_z")) << " %");
   CHECK(without.normalized(at("m_y"), at("f_z")) > 1.0);
 }
+
+TEST_CASE(
+    "peg in a fitted hole: within 5 % on a converged plant, not at 300 iterations nor "
+    "without the model",
+    "[release-only]") {
+  // tasks/peg_in_hole.yaml with a hole of the peg's radius: a fitted pair, held by the scene's
+  // cylindrical joint, where the peg-in-hole model's natural constraints hold exactly (in the
+  // shipped 0.3 mm clearance they do not: docs/hybrid-control.md, "Scenes"). Measured with
+  // `taskframe run` on such a copy, 1.0 s in, observed 0.4 s: the largest entry (m_x after the
+  // f_y step) 57 % at 100 iterations, 37 % at 300, 16 % at 1000, 6.2 % at 3000, 3.2 % at 5000,
+  // 0.97 % at 10000: the closed chain's solve, as the crank's. The Jacobian-transpose law at
+  // 5000: m_y after the v_z step 105 % (the insertion's inertia, which that law does not model,
+  // reaches the constrained moments).
+  const scene_test::Edits& fitted = scene_test::kFittedPeg;
+  const std::string steps = "v_z: 0.002, w_z: 0.02, f_x: 0.5, f_y: 0.5, m_x: 0.01, m_y: 0.01";
+  const sim::CouplingMatrix converged =
+      couplingOf("peg_in_hole.yaml", 5000, "insert", steps, 1.0, 0.4, fitted);
+  show(converged);
+  const sim::CouplingMatrix coarse =
+      couplingOf("peg_in_hole.yaml", 300, "insert", steps, 1.0, 0.4, fitted);
+  INFO("at 300 iterations: " << 100 * coarse.max_off_diagonal << " %");
+  CHECK(coarse.max_off_diagonal > 3 * converged.max_off_diagonal);
+  scene_test::Edits transpose = fitted;
+  transpose.push_back({"sim:", "controller: {law: jacobian-transpose}\nsim:"});
+  const sim::CouplingMatrix unmodelled =
+      couplingOf("peg_in_hole.yaml", 5000, "insert", steps, 1.0, 0.4, transpose);
+  INFO("the Jacobian-transpose law: " << 100 * unmodelled.max_off_diagonal << " %");
+  CHECK(unmodelled.max_off_diagonal > 10 * converged.max_off_diagonal);
+}

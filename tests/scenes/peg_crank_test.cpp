@@ -67,6 +67,45 @@ TEST_CASE("peg-in-hole: a peg that would land beside the chamfer is refused befo
   }
 }
 
+TEST_CASE("peg in a fitted hole: the pair takes a lateral push and a moment, the peg on the axis") {
+  // The scene's cylindrical joint is the fitted pair: the natural constraints v_x = v_y = w_x =
+  // w_y = 0 hold, and on a rigid pair the decoupled law's wrench is what the walls take
+  // (docs/control-reference.md 4: F_env = −F*), so the ground truth meets the references.
+  scene_test::Edits edits = scene_test::kFittedPeg;
+  edits.push_back({"artificial: {f_x: 0, f_y: 0, m_x: 0, m_y: 0,",
+                   "artificial: {f_x: 0.5, f_y: 0, m_x: 0, m_y: 0.01,"});
+  const task::HybridTask task = editedTask("peg_in_hole.yaml", edits);
+  const sim::HybridRunResult run = checkInsertion(task);
+  const double t1 = run.sim_time;
+  for (const char* v : {"v_x", "v_y"}) CHECK(hybrid_test::maxAbs(run.log, v, 0.5, t1) <= 1e-5);
+  for (const char* w : {"w_x", "w_y"}) CHECK(hybrid_test::maxAbs(run.log, w, 0.5, t1) <= 2e-4);
+  CHECK(hybrid_test::maxAbs(run.log, "f_x", 0.5, t1, "f_x_ref") <= 0.01);
+  CHECK(hybrid_test::maxAbs(run.log, "m_y", 0.5, t1, "m_y_ref") <= 0.002);
+  // Two independent measurements of the walls' load agree: the joint's reaction (Bullet's
+  // feedback, the ground truth) and the controller's estimate from the wrist sensor.
+  for (const char* w : {"f_x", "f_y", "m_x", "m_y"}) {
+    const std::string est = std::string("est_") + w;
+    CHECK(hybrid_test::maxAbs(run.log, est, 0.5, t1, w) <= 1e-3);
+  }
+  CHECK(sim::evaluateHybrid(task, run).expectations_ok);
+}
+
+TEST_CASE("peg in a fitted hole: an offset or a chamfer, or a hole below the peg, is refused") {
+  const auto refused = [](scene_test::Edits edits, const std::string& what) {
+    try {
+      editedTask("peg_in_hole.yaml", edits);
+      FAIL("accepted");
+    } catch (const yaml::SpecError& e) {
+      CHECK_THAT(e.what(), Catch::Contains(what));
+    }
+  };
+  refused({scene_test::kFittedPeg[0]}, "its misalignment must be [0, 0]");
+  refused(
+      {{"radius: 0.0103, depth: 0.06,", "radius: 0.01, depth: 0.06,"}, scene_test::kFittedPeg[1]},
+      "chamfer must be 0");
+  refused({{"radius: 0.0103,", "radius: 0.0099,"}}, "is below the peg's");
+}
+
 TEST_CASE("crank: the handle turns about the axle, the bearing carries no load but friction") {
   const task::HybridTask task = editedTask("turn_crank.yaml");
   const sim::HybridRunResult run = sim::runHybrid(task);

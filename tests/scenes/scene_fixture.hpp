@@ -27,6 +27,12 @@ inline taskframe::task::HybridTask editedTask(const std::string& name, const Edi
   return taskframe::task::readHybridTask(taskframe::yaml::Reader::fromString(text, f.str()));
 }
 
+/// Edits of tasks/peg_in_hole.yaml to a hole of the peg's radius: a fitted pair, on the axis, no
+/// chamfer (docs/task-language.md, `scene.hole`).
+inline const Edits kFittedPeg = {
+    {"radius: 0.0103, depth: 0.06, chamfer: 0.003,", "radius: 0.01, depth: 0.06, chamfer: 0,"},
+    {"misalignment: [0.002, -0.0015]", "misalignment: [0, 0]"}};
+
 /// The phase named `name` in the run's timeline, or null.
 inline const taskframe::control::PhaseRecord* phaseNamed(const taskframe::sim::HybridRunResult& run,
                                                          const std::string& name) {

@@ -83,11 +83,13 @@ struct SceneSettings {
   struct Hole {
     Eigen::Vector3d center = Eigen::Vector3d::Zero();  ///< m, world: centre of the mouth
     Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();   ///< unit, world: out of the hole
-    double radius = 0;                                 ///< m, > the payload radius (clearance)
-    double depth = 0;                                  ///< m, > 0, mouth to floor
+    double radius = 0;   ///< m, ≥ the payload radius: the clearance, or (equal) a fitted pair
+    double depth = 0;    ///< m, > 0, mouth to floor
     double chamfer = 0;  ///< m, ≥ 0: a 45° chamfer widening the mouth to radius + chamfer
     Eigen::Vector2d misalignment = Eigen::Vector2d::Zero();  ///< m, the peg's start offset
                                                              ///< from the axis (task x, y)
+    /// A hole of the peg's radius: a fitted pair, no clearance (docs/task-language.md).
+    bool fits(double peg_radius) const { return !(radius > peg_radius); }
   };
   /// `scene.crank` (contact revolute-crank): a crank on a revolute joint. The payload is its
   /// handle, welded to the crank arm; the arm turns about `axis` through `center`.

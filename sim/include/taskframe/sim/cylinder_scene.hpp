@@ -52,6 +52,9 @@ struct CylinderSceneOptions {
     Eigen::Isometry3d T_world_hole = Eigen::Isometry3d::Identity();  ///< mouth centre, z out
     double radius = 0, depth = 0, chamfer = 0;                       ///< m
     int segments = 48;  ///< boxes around the wall (the hole's section is a regular polygon)
+    /// A fitted pair (radius = the peg's): a cylindrical joint holds the peg on the axis, the
+    /// walls let it through (sim/environment.hpp, the hole's environment).
+    bool fitted = false;
   };
   struct Crank {
     Eigen::Vector3d center = Eigen::Vector3d::Zero();  ///< m, world: a point of the axle

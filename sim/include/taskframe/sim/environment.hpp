@@ -65,9 +65,10 @@ void addEnvironment(const task::HybridTask& task, CylinderSceneOptions& options)
 std::unique_ptr<Environment> makeEnvironment(World& world, const CylinderSceneOptions& options);
 
 /// A static environment body of `shape` at `T_world` (world), Coulomb coefficient `friction`, in
-/// the world: it collides with the payload and the arm.
+/// the world: it collides with the groups `collides_with` (by default the payload and the arm).
 btRigidBody* addStaticBody(World& world, btCollisionShape* shape, const Eigen::Isometry3d& T_world,
-                           double friction);
+                           double friction,
+                           int collides_with = kGroupPayload | kGroupRobot | kGroupTool);
 
 /// What the payload applied through its contact points in the last step (the manifolds' normal
 /// and friction impulses over dt), moments about `p_world_o`, and the centre of pressure.
