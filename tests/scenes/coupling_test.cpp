@@ -117,16 +117,15 @@ TEST_CASE(
   // 0.97 % at 10000: the closed chain's solve, as the crank's. The Jacobian-transpose law at
   // 5000: m_y after the v_z step 105 % (the insertion's inertia, which that law does not model,
   // reaches the constrained moments).
-  const scene_test::Edits& fitted = scene_test::kFittedPeg;
   const std::string steps = "v_z: 0.002, w_z: 0.02, f_x: 0.5, f_y: 0.5, m_x: 0.01, m_y: 0.01";
   const sim::CouplingMatrix converged =
-      couplingOf("peg_in_hole.yaml", 5000, "insert", steps, 1.0, 0.4, fitted);
+      couplingOf("peg_in_hole.yaml", 5000, "insert", steps, 1.0, 0.4, scene_test::kFittedPeg);
   show(converged);
   const sim::CouplingMatrix coarse =
-      couplingOf("peg_in_hole.yaml", 300, "insert", steps, 1.0, 0.4, fitted);
+      couplingOf("peg_in_hole.yaml", 300, "insert", steps, 1.0, 0.4, scene_test::kFittedPeg);
   INFO("at 300 iterations: " << 100 * coarse.max_off_diagonal << " %");
   CHECK(coarse.max_off_diagonal > 3 * converged.max_off_diagonal);
-  scene_test::Edits transpose = fitted;
+  scene_test::Edits transpose = scene_test::kFittedPeg;
   transpose.push_back({"sim:", "controller: {law: jacobian-transpose}\nsim:"});
   const sim::CouplingMatrix unmodelled =
       couplingOf("peg_in_hole.yaml", 5000, "insert", steps, 1.0, 0.4, transpose);
